@@ -1,0 +1,30 @@
+add_library(fae_framework SHARED
+  src/error.cpp
+  src/fap_source.cpp
+  src/fap_stats.cpp
+  src/fap_stream.cpp
+  src/fap_table.cpp
+  src/fapu.cpp
+  src/feature_point.cpp
+  src/line_reader.cpp
+  src/mesh.cpp
+  src/mesh_topology.cpp
+  src/plugin.cpp
+  src/registry.cpp
+)
+add_library(fae::framework ALIAS fae_framework)
+target_include_directories(fae_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fae_framework PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(fae_framework PROPERTIES OUTPUT_NAME fae LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+if(FAE_BUILD_TESTS)
+  # Helpers every test may use: the corpus location, temporary files.
+  add_library(fae_testing STATIC tests/testing.cpp)
+  add_library(fae::testing ALIAS fae_testing)
+  target_include_directories(fae_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(fae_testing PUBLIC fae::framework GTest::gtest)
+  target_compile_definitions(fae_testing PRIVATE
+    FAE_CORPUS_DIR_DEFAULT="${FAE_CORPUS_DIR}"
+    FAE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+  add_subdirectory(tests)
+endif()

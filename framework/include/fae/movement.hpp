@@ -1,0 +1,37 @@
+#pragma once
+// Plugin kind movement: a pre-defined movement (translation along an axis, translation that
+// follows the face surface, rotation about a pivot, ...). From one FAP's weighted domain on
+// the neutral model it generates that FAP's Rule; rules are generated once per neutral model.
+#include <Eigen/Core>
+#include <span>
+
+#include "fae/error.hpp"
+#include "fae/fap_table.hpp"
+#include "fae/fapu.hpp"
+#include "fae/mesh.hpp"
+#include "fae/mesh_topology.hpp"
+#include "fae/params.hpp"
+#include "fae/plugin.hpp"
+#include "fae/rule.hpp"
+
+namespace fae {
+
+struct MovementInput {
+  const Mesh& neutral;
+  const VertexAdjacency& adjacency;
+  const Fapu& fapu;
+  const FapInfo& fap;
+  Eigen::Vector3d feature_point;   // neutral position of the FAP's feature point
+  Eigen::Vector3d pivot;           // centre of rotation, where the movement has one
+  std::span<const int> domain;     // the vertices the FAP moves
+  std::span<const float> weights;  // one per domain vertex, from the weighting plugin
+  const Params& params;
+};
+
+class Movement : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::movement;
+  virtual Expected<Rule> generate(const MovementInput& in) const = 0;
+};
+
+}  // namespace fae

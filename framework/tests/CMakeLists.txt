@@ -1,0 +1,29 @@
+# Modules for the loader tests, each in its own directory.
+set(test_plugins ${CMAKE_BINARY_DIR}/test_plugins)
+set(src ${CMAKE_CURRENT_SOURCE_DIR}/plugins/test_plugin.cpp)
+fae_add_plugin_module(test_good test_good SOURCES ${src}
+  DEFINITIONS FAE_TEST_PLUGIN_ID=test_good OUTPUT_DIR ${test_plugins}/good)
+fae_add_plugin_module(test_wrong_abi test_wrong_abi SOURCES ${src}
+  DEFINITIONS FAE_TEST_PLUGIN_ID=test_wrong_abi "FAE_TEST_ABI=(FAE_PLUGIN_ABI + 41)"
+  OUTPUT_DIR ${test_plugins}/wrong_abi)
+fae_add_plugin_module(test_no_entry test_no_entry SOURCES ${src}
+  DEFINITIONS FAE_TEST_PLUGIN_ID=test_no_entry FAE_TEST_NO_ENTRY OUTPUT_DIR ${test_plugins}/no_entry)
+fae_add_plugin_module(test_dup_a test_dup SOURCES ${src}
+  DEFINITIONS FAE_TEST_PLUGIN_ID=test_dup OUTPUT_DIR ${test_plugins}/dup_a)
+fae_add_plugin_module(test_dup_b test_dup SOURCES ${src}
+  DEFINITIONS FAE_TEST_PLUGIN_ID=test_dup OUTPUT_DIR ${test_plugins}/dup_b)
+fae_add_plugin_module(fap_text_copy fap_text
+  SOURCES ${CMAKE_SOURCE_DIR}/plugins/fap_source/fap_text/fap_text.cpp OUTPUT_DIR ${test_plugins}/fap_text)
+set(test_modules fae_plugin_test_good_module fae_plugin_test_wrong_abi_module
+  fae_plugin_test_no_entry_module fae_plugin_test_dup_a_module fae_plugin_test_dup_b_module
+  fae_plugin_fap_text_copy_module)
+
+add_executable(framework_test
+  fap_table_test.cpp
+  fapu_test.cpp
+  registry_test.cpp
+)
+target_link_libraries(framework_test PRIVATE fae::framework fae::builtins fae::testing GTest::gtest_main)
+target_compile_definitions(framework_test PRIVATE FAE_TEST_PLUGIN_DIR="${test_plugins}")
+add_dependencies(framework_test ${test_modules})
+gtest_discover_tests(framework_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,36 @@
+#pragma once
+// Test helpers: where the third-party corpus is (read in place, never copied into the
+// project), the project's data copies of the standard's facts, and temporary directories.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fae::testing {
+
+// ../shared/corpus, or $FAE_CORPUS_DIR.
+std::filesystem::path corpus_dir();
+// Every corpus/fap/*.fap, sorted.
+std::vector<std::filesystem::path> corpus_fap_files();
+// framework/tests/data
+std::filesystem::path data_dir();
+
+// A fresh directory under the system temp dir, removed with the object.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path write(const std::string& name, const std::string& content) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string read_file(const std::filesystem::path& file);
+
+// Rows of a CSV file with a header line; quoted fields may hold commas.
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file);
+
+}  // namespace fae::testing
