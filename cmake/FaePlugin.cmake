@@ -25,8 +25,7 @@ function(fae_add_plugin)
   if(FAE_BUILD_TESTS AND P_TESTS)
     add_executable(${P_ID}_test ${P_TESTS})
     target_link_libraries(${P_ID}_test PRIVATE ${lib} ${P_TEST_LIBS} fae::testing GTest::gtest_main)
-    gtest_discover_tests(${P_ID}_test DISCOVERY_TIMEOUT 60
-                         PROPERTIES ENVIRONMENT "FAE_CORPUS_DIR=${FAE_CORPUS_DIR}")
+    gtest_discover_tests(${P_ID}_test DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 

@@ -34,3 +34,11 @@ std::string read_file(const std::filesystem::path& file);
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file);
 
 }  // namespace fae::testing
+
+// Skips the test when the third-party corpus is not where it is expected (a machine without
+// ../shared); .ci/run says so in its log.
+#define FAE_REQUIRE_CORPUS()                                                                      \
+  do {                                                                                            \
+    if (!std::filesystem::is_directory(::fae::testing::corpus_dir() / "fap"))                     \
+      GTEST_SKIP() << "no corpus at " << ::fae::testing::corpus_dir() << " (set FAE_CORPUS_DIR)"; \
+  } while (0)

@@ -78,6 +78,7 @@ TEST(Cli, PluginsReportsAWrongAbiModule) {
 }
 
 TEST(Cli, InspectEveryCorpusFile) {
+  FAE_REQUIRE_CORPUS();
   const std::map<std::string, std::string> frames = {{"semaine-example2.fap", "frames    50 (numbers 0..49)"},
                                                      {"vreng-eyes.fap", "frames    52 (numbers 1..52)"},
                                                      {"vreng-jag.fap", "frames    169 (numbers 0..168)"},

@@ -99,6 +99,7 @@ const std::map<std::string, CorpusFacts> kCorpus = {
 };
 
 TEST(FapTextCorpus, EveryFileReadsWithItsFramesRateAndVersion) {
+  FAE_REQUIRE_CORPUS();
   auto files = testing::corpus_fap_files();
   ASSERT_EQ(files.size(), kCorpus.size()) << "corpus at " << testing::corpus_dir();
   Registry registry;
@@ -132,6 +133,7 @@ TEST(FapTextCorpus, EveryFileReadsWithItsFramesRateAndVersion) {
 }
 
 TEST(FapTextCorpus, XfaceTestIsTheFirst43FramesOfXfaceAnger) {
+  FAE_REQUIRE_CORPUS();
   // The corpus README: same frames, other line endings and header count.
   auto a = read_text(testing::read_file(testing::corpus_dir() / "fap" / "xface-anger.fap"));
   auto t = read_text(testing::read_file(testing::corpus_dir() / "fap" / "xface-test.fap"));
@@ -142,6 +144,7 @@ TEST(FapTextCorpus, XfaceTestIsTheFirst43FramesOfXfaceAnger) {
 }
 
 TEST(FapTextCorpus, ValuesLandOnTheirFaps) {
+  FAE_REQUIRE_CORPUS();
   // vreng-jag: tab-separated data, FAP 3..68 all set; its first values are 57 26 -114.
   auto r = read_text(testing::read_file(testing::corpus_dir() / "fap" / "vreng-jag.fap"));
   ASSERT_FALSE(r->error) << r->error->message;
