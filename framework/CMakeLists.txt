@@ -1,5 +1,16 @@
 add_library(fae_framework SHARED
   src/error.cpp
+  src/face_model.cpp
+  src/fap_rules.cpp
+  src/geodesic.cpp
+  src/head/head_builder.cpp
+  src/head/head_options.cpp
+  src/head/head_parts.cpp
+  src/head/head_semantics.cpp
+  src/head/head_shape.cpp
+  src/head/head_skin.cpp
+  src/head/head_surface.cpp
+  src/semantics.cpp
   src/fap_source.cpp
   src/fap_stats.cpp
   src/fap_stream.cpp
