@@ -1,2 +1,13 @@
 # One folder a plugin: plugins/<kind>/<id>/{CMakeLists.txt, <id>.cpp, <id>_test.cpp}.
 add_subdirectory(fap_source/fap_text)
+
+# rbf_kernel: the shared plumbing is rbf_kernel/rbf_kernel_plugin.hpp; rbf_kernel/testing holds
+# the property checks their tests share (docs/rbf-kernels.md).
+add_subdirectory(rbf_kernel/testing)
+foreach(kernel
+    wendland_c2 wendland_c4
+    wu_c0 wu_c2 wu_c4 wu_c6
+    paper_phi30 paper_phi31 paper_phi32 paper_phi33
+    gaussian inverse_multiquadric multiquadric thin_plate linear cubic)
+  add_subdirectory(rbf_kernel/${kernel})
+endforeach()

@@ -14,7 +14,9 @@ namespace fae {
 // interface header; the loader refuses modules built with another number):
 //   1  first ABI: PluginDescriptor {abi, kind, id, name, version, capabilities, create};
 //      kinds fap_source, movement, weighting, rbf_kernel, fit.
-#define FAE_PLUGIN_ABI 1
+//   2  rbf_kernel: family() and definiteness_sign() added (the sign convention of
+//      conditionally positive definite kernels, and "no guarantee" for kernels that are not).
+#define FAE_PLUGIN_ABI 2
 inline constexpr std::uint32_t kPluginAbi = FAE_PLUGIN_ABI;
 
 enum class PluginKind : std::uint32_t {

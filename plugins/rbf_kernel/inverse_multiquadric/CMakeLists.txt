@@ -1,0 +1,2 @@
+fae_add_plugin(KIND rbf_kernel ID inverse_multiquadric SOURCES inverse_multiquadric.cpp TESTS inverse_multiquadric_test.cpp
+  TEST_LIBS fae_rbf_kernel_testing)

@@ -1,0 +1,52 @@
+// wu_c2: its declarations, values, support, measured smoothness and definiteness
+// (docs/rbf-kernels.md). Common tests first, then the kernel's own facts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rbf_kernel_testing.hpp"
+
+namespace fae {
+const PluginDescriptor& builtin_descriptor_wu_c2();
+
+namespace {
+
+std::unique_ptr<RbfKernel> kernel() { return rbf_testing::make(builtin_descriptor_wu_c2()); }
+
+TEST(WuC2, Declarations) {
+  auto k = kernel();
+  ASSERT_TRUE(k);
+  EXPECT_STREQ(k->family(), "wu");
+  EXPECT_EQ(k->compact(), true);
+  EXPECT_EQ(k->polynomial_degree(), -1);
+  EXPECT_EQ(k->positive_definite(), true);
+  EXPECT_EQ(k->definiteness_sign(), 1);
+  EXPECT_EQ(k->smoothness(), 2);
+}
+
+TEST(WuC2, ValuesMatchTheFormula) {
+  rbf_testing::expect_values(*kernel(), {{0.0, 8.0},
+                                         {0.25, 5.080730438232422},
+                                         {0.5, 1.357421875},
+                                         {0.75, 0.07532119750976562},
+                                         {0.9, 0.001043855}});
+}
+
+TEST(WuC2, ZeroAtAndBeyondTheSupport) { rbf_testing::expect_zero_beyond_support(*kernel()); }
+
+TEST(WuC2, DeclaredSmoothnessIsTheMeasuredOne) { rbf_testing::expect_declared_smoothness(*kernel()); }
+
+TEST(WuC2, DefiniteOnRandomPointSets) {
+  rbf_testing::expect_definite_on_random_sets(*kernel(), {10, 40, 120}, {0.25, 0.6, 1.5});
+}
+
+// Bochner: phi(|x|) is strictly positive definite on R^3 iff its 3D Fourier transform is
+// non-negative and not zero; sampled on (0, 100].
+TEST(WuC2, FourierTransformIsPositive) {
+  auto k = kernel();
+  for (double w = 0.25; w <= 100; w += 0.25)
+    EXPECT_GT(rbf_testing::fourier_transform_3d(*k, w), 0.0) << "w = " << w;
+}
+
+}  // namespace
+}  // namespace fae
