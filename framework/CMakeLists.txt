@@ -10,6 +10,8 @@ add_library(fae_framework SHARED
   src/mesh.cpp
   src/mesh_topology.cpp
   src/plugin.cpp
+  src/point_grid.cpp
+  src/rbf_interpolation.cpp
   src/registry.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

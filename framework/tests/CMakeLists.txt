@@ -21,6 +21,7 @@ set(test_modules fae_plugin_test_good_module fae_plugin_test_wrong_abi_module
 add_executable(framework_test
   fap_table_test.cpp
   fapu_test.cpp
+  rbf_interpolation_test.cpp
   registry_test.cpp
 )
 target_link_libraries(framework_test PRIVATE fae::framework fae::builtins fae::testing GTest::gtest_main)
