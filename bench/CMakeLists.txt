@@ -1,0 +1,6 @@
+# Google Benchmark programs (-DFAE_BUILD_BENCH=ON); figures go in docs/benchmarks.md with the
+# machine and the command that produced them.
+find_package(benchmark REQUIRED)
+
+add_executable(rbf_bench rbf_bench.cpp)
+target_link_libraries(rbf_bench PRIVATE fae::framework fae::builtins benchmark::benchmark)
