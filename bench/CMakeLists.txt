@@ -4,3 +4,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(rbf_bench rbf_bench.cpp)
 target_link_libraries(rbf_bench PRIVATE fae::framework fae::builtins benchmark::benchmark)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  target_compile_definitions(rbf_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()

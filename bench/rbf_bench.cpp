@@ -21,6 +21,9 @@ std::shared_ptr<const fae::RbfKernel> kernel(const std::string& id) {
   static fae::Registry* registry = [] {
     auto* r = new fae::Registry();
     (void)fae::add_builtin_plugins(*r);
+#ifdef FAE_DEFAULT_PLUGIN_DIR  // a module build: no built-ins
+    (void)r->load_directory(FAE_DEFAULT_PLUGIN_DIR);
+#endif
     return r;
   }();
   auto k = registry->create<fae::RbfKernel>(id);

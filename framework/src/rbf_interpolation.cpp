@@ -299,6 +299,7 @@ Expected<RbfLevel> fit_level(const Eigen::Ref<const Matrix>& c, const Eigen::Ref
         fmt::format("the interpolation system of {} centres is singular or too ill-conditioned ({}): "
                     "relative residual {:.3g} after refinement{}",
                     n, f->method, residual, closest_pair_text(c)));
+  level.solver = f->method;
   level.weights = std::move(w);
   level.polynomial = std::move(v);
   level.rows.resize(static_cast<std::size_t>(n));

@@ -28,3 +28,8 @@ target_link_libraries(framework_test PRIVATE fae::framework fae::builtins fae::t
 target_compile_definitions(framework_test PRIVATE FAE_TEST_PLUGIN_DIR="${test_plugins}")
 add_dependencies(framework_test ${test_modules})
 gtest_discover_tests(framework_test DISCOVERY_TIMEOUT 60)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  # No built-ins in a module build: the RBF tests load the kernels from the build's plugin
+  # directory (plugins/CMakeLists.txt makes framework_test depend on those modules).
+  target_compile_definitions(framework_test PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()

@@ -23,6 +23,9 @@ std::shared_ptr<const RbfKernel> kernel(const std::string& id) {
   static Registry* registry = [] {
     auto* r = new Registry();
     EXPECT_TRUE(add_builtin_plugins(*r));
+#ifdef FAE_DEFAULT_PLUGIN_DIR  // a module build: no built-ins
+    for (auto& e : r->load_directory(FAE_DEFAULT_PLUGIN_DIR)) ADD_FAILURE() << e.message;
+#endif
     return r;
   }();
   auto k = registry->create<RbfKernel>(id);
@@ -107,6 +110,10 @@ TEST(RbfInterpolation, SingleLevelIsExactAtTheCentresForEveryKernel) {
       EXPECT_LE(relative_miss(*f, x, y), 1e-9) << id << ", d = " << d;
       EXPECT_EQ(f->levels().size(), 1u);
       EXPECT_EQ(f->levels()[0].polynomial_degree, 1) << id;
+      const std::string solver = f->levels()[0].solver;
+      const char* want = k->compact() ? (k->positive_definite() ? "sparse LDLT" : "sparse LU")
+                                      : (k->positive_definite() ? "dense Cholesky" : "dense LU");
+      EXPECT_TRUE(has(solver, want)) << id << ": " << solver;
       EXPECT_TRUE(f->notes().empty()) << id;
     }
 }

@@ -40,6 +40,7 @@ struct RbfLevel {
   Eigen::RowVectorXd origin;       // 1 x k
   double scale = 1;
   Eigen::MatrixXd polynomial;  // 0, 1 or 1 + k rows, d columns
+  std::string solver;          // how the system was solved ("sparse LDLT of A with ...")
 };
 
 class RbfInterpolant {
