@@ -315,8 +315,10 @@ void add_level(const RbfLevel& level, const Eigen::Ref<const Matrix>& x, Matrix&
   constexpr Eigen::Index kBlock = 1024;
   // Centres column-major by coordinate, in support units.
   const Matrix cs = level.centres * inv;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> acc(kBlock, d);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor acc(kBlock, d);
   if (kernel.compact()) {
+    const RowMajor weights = level.weights;  // read row by row, per pair
     const PointGrid grid(cs, 1.0);
     std::vector<int> pair_point, pair_centre;
     std::vector<double> r, phi;
@@ -344,8 +346,11 @@ void add_level(const RbfLevel& level, const Eigen::Ref<const Matrix>& x, Matrix&
       phi.resize(r.size());
       kernel.evaluate(r, phi);
       acc.topRows(bn).setZero();
-      for (std::size_t e = 0; e < r.size(); ++e)
-        acc.row(pair_point[e]) += phi[e] * level.weights.row(pair_centre[e]);
+      for (std::size_t e = 0; e < r.size(); ++e) {
+        double* to = acc.data() + std::ptrdiff_t(pair_point[e]) * d;
+        const double* from = weights.data() + std::ptrdiff_t(pair_centre[e]) * d;
+        for (Eigen::Index c = 0; c < d; ++c) to[c] += phi[e] * from[c];
+      }
       out.middleRows(b0, bn) += acc.topRows(bn);
     }
   } else {
