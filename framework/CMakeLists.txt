@@ -8,8 +8,18 @@ add_library(fae_framework SHARED
   src/feature_point.cpp
   src/line_reader.cpp
   src/mesh.cpp
+  src/mesh_check.cpp
+  src/mesh_components.cpp
+  src/mesh_edges.cpp
+  src/mesh_geometry.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_ply.cpp
+  src/mesh_io_text.cpp
+  src/mesh_io_vrml.cpp
   src/mesh_topology.cpp
   src/plugin.cpp
+  src/polygon_triangulation.cpp
   src/registry.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

@@ -27,3 +27,14 @@ target_link_libraries(framework_test PRIVATE fae::framework fae::builtins fae::t
 target_compile_definitions(framework_test PRIVATE FAE_TEST_PLUGIN_DIR="${test_plugins}")
 add_dependencies(framework_test ${test_modules})
 gtest_discover_tests(framework_test DISCOVERY_TIMEOUT 60)
+
+# Mesh reading, writing and checking.
+add_executable(mesh_test
+  mesh_check_test.cpp
+  mesh_obj_test.cpp
+  mesh_robustness_test.cpp
+  mesh_vrml_test.cpp
+  mesh_write_test.cpp
+)
+target_link_libraries(mesh_test PRIVATE fae::framework fae::testing GTest::gtest_main)
+gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60)
