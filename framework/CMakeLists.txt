@@ -2,6 +2,12 @@ add_library(fae_framework SHARED
   src/error.cpp
   src/face_model.cpp
   src/fap_rules.cpp
+  src/fap_source.cpp
+  src/fap_stats.cpp
+  src/fap_stream.cpp
+  src/fap_table.cpp
+  src/fapu.cpp
+  src/feature_point.cpp
   src/geodesic.cpp
   src/head/head_builder.cpp
   src/head/head_options.cpp
@@ -10,24 +16,29 @@ add_library(fae_framework SHARED
   src/head/head_shape.cpp
   src/head/head_skin.cpp
   src/head/head_surface.cpp
-  src/semantics.cpp
-  src/fap_source.cpp
-  src/fap_stats.cpp
-  src/fap_stream.cpp
-  src/fap_table.cpp
-  src/fapu.cpp
-  src/feature_point.cpp
   src/line_reader.cpp
   src/mesh.cpp
+  src/mesh_check.cpp
+  src/mesh_components.cpp
+  src/mesh_edges.cpp
+  src/mesh_geometry.cpp
+  src/mesh_io.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_ply.cpp
+  src/mesh_io_text.cpp
+  src/mesh_io_vrml.cpp
   src/mesh_topology.cpp
+  src/model_io.cpp
   src/plugin.cpp
   src/point_grid.cpp
+  src/polygon_triangulation.cpp
   src/rbf_interpolation.cpp
   src/registry.cpp
+  src/semantics.cpp
 )
 add_library(fae::framework ALIAS fae_framework)
 target_include_directories(fae_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fae_framework PUBLIC Eigen3::Eigen fmt::fmt PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(fae_framework PUBLIC Eigen3::Eigen fmt::fmt PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(fae_framework PROPERTIES OUTPUT_NAME fae LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 if(FAE_BUILD_TESTS)

@@ -33,3 +33,14 @@ if(FAE_PLUGIN_MODE STREQUAL "module")
   # directory (plugins/CMakeLists.txt makes framework_test depend on those modules).
   target_compile_definitions(framework_test PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
 endif()
+
+# Mesh reading, writing and checking.
+add_executable(mesh_test
+  mesh_check_test.cpp
+  mesh_obj_test.cpp
+  mesh_robustness_test.cpp
+  mesh_vrml_test.cpp
+  mesh_write_test.cpp
+)
+target_link_libraries(mesh_test PRIVATE fae::framework fae::testing GTest::gtest_main)
+gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60)
