@@ -28,12 +28,14 @@ add_library(fae_framework SHARED
   src/mesh_io_text.cpp
   src/mesh_io_vrml.cpp
   src/mesh_topology.cpp
+  src/model_check.cpp
   src/model_io.cpp
   src/plugin.cpp
   src/point_grid.cpp
   src/polygon_triangulation.cpp
   src/rbf_interpolation.cpp
   src/registry.cpp
+  src/rule.cpp
   src/semantics.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

@@ -1,4 +1,4 @@
-add_executable(fae main.cpp host.cpp cmd_plugins.cpp cmd_inspect.cpp cmd_decode.cpp)
+add_executable(fae main.cpp host.cpp model_source.cpp cmd_plugins.cpp cmd_inspect.cpp cmd_decode.cpp cmd_model.cpp)
 target_link_libraries(fae PRIVATE fae::framework fae::builtins CLI11::CLI11)
 set_target_properties(fae PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(FAE_PLUGIN_MODE STREQUAL "module")

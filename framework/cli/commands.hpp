@@ -24,4 +24,24 @@ struct DecodeOptions {
 };
 int run_decode(const HostOptions& host, const DecodeOptions& options);
 
+struct ModelBuildOptions {
+  int vertices = 10000;
+  std::string shape;  // a preset name or key=value,...
+  std::string output_dir;
+};
+int run_model_build(const HostOptions& host, const ModelBuildOptions& options);
+
+struct ModelCheckOptions {
+  std::string model;
+};
+int run_model_check(const HostOptions& host, const ModelCheckOptions& options);
+
+struct SemanticsOptions {
+  std::string mesh;            // a mesh annotated only with feature points ...
+  std::string feature_points;  // ... given in this file
+  std::string model;           // or a semantics file to complete
+  std::string output;
+};
+int run_semantics(const HostOptions& host, const SemanticsOptions& options);
+
 }  // namespace fae::cli

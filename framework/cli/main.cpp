@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   using namespace fae::cli;
   CLI::App app{"fae: the Facial Animation Engine, an MPEG-4 face animation decoder"};
   app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
   HostOptions host;
   app.add_option("--plugin-dir", host.plugin_dirs,
                  "Load plugin modules (lib*.so) from DIR; may be repeated (also: $FAE_PLUGIN_PATH, "
@@ -37,6 +38,30 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   dec->add_option("-o,--output", decode.output_dir, "Output directory")->type_name("DIR");
 
+  auto* model = app.add_subcommand("model", "Build the built-in head, or check a face model");
+  model->require_subcommand(1);
+  model->fallthrough();
+  ModelBuildOptions build;
+  auto* mb = model->add_subcommand("build", "Write the built-in head (mesh and semantics) to a directory");
+  mb->add_option("--vertices", build.vertices, "Vertex count to aim for (about 1000 .. 1000000)")
+      ->check(CLI::Range(500, 4000000));
+  mb->add_option("--shape", build.shape,
+                 "A shape preset (default, broad, narrow, long_nose, close_set, full_lips, extreme) or "
+                 "key=value,... with keys face_width, jaw, nose, eye_spacing, lip_fullness (0.6 .. 1.5)");
+  mb->add_option("-o,--output", build.output_dir, "Output directory (model.yaml and head.obj)")->required();
+  ModelCheckOptions check;
+  auto* mc = model->add_subcommand(
+      "check", "Check that a face model can be animated; prints a report, exit 1 on a failure");
+  mc->add_option("MODEL", check.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")->required();
+
+  SemanticsOptions sem;
+  auto* se = app.add_subcommand("semantics", "Derive a model's semantics from its mesh and feature points");
+  se->add_option("MESH", sem.mesh, "Mesh (.obj, .wrl, .ply) annotated only with feature points");
+  se->add_option("--feature-points", sem.feature_points,
+                 "YAML file: feature point -> vertex index or [x, y, z]");
+  se->add_option("--complete", sem.model, "Instead: a semantics file whose undefined parts to derive");
+  se->add_option("-o,--output", sem.output, "Semantics file to write")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -52,5 +77,14 @@ int main(int argc, char** argv) {
   if (plugins->parsed()) return run_plugins(host);
   if (ins->parsed()) return run_inspect(host, inspect);
   if (dec->parsed()) return run_decode(host, decode);
+  if (mb->parsed()) return run_model_build(host, build);
+  if (mc->parsed()) return run_model_check(host, check);
+  if (se->parsed()) {
+    if (sem.model.empty() == (sem.mesh.empty() || sem.feature_points.empty())) {
+      fmt::print(stderr, "fae semantics: give MESH with --feature-points, or --complete MODEL\n");
+      return kBadUsage;
+    }
+    return run_semantics(host, sem);
+  }
   return kBadUsage;
 }

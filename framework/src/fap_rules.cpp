@@ -71,8 +71,8 @@ constexpr FapRule kRules[] = {
   {37, "translate_surface", DomainKind::disc, {4, 1}, {4, 3}, FapuKind::none, 1.45, {above_lid_l, left_half}, {FP{4, 3}, FP{3, 13}}, {}},
   {38, "translate_surface", DomainKind::disc, {4, 2}, {4, 4}, FapuKind::none, 1.45, {above_lid_r, right_half}, {FP{4, 4}, FP{3, 14}}, {}},
   // cheeks
-  {39, "translate_surface", DomainKind::disc, {5, 1}, none, ES, 0.36, {left_half}, {FP{8, 3}, FP{5, 3}}, {}},
-  {40, "translate_surface", DomainKind::disc, {5, 2}, none, ES, 0.36, {right_half}, {FP{8, 4}, FP{5, 4}}, {}},
+  {39, "translate_axis"   , DomainKind::disc, {5, 1}, none, ES, 0.36, {left_half}, {FP{8, 3}, FP{5, 3}}, {}},
+  {40, "translate_axis"   , DomainKind::disc, {5, 2}, none, ES, 0.36, {right_half}, {FP{8, 4}, FP{5, 4}}, {}},
   {41, "translate_surface", DomainKind::disc, {5, 3}, none, ENS, 0.5, {left_half}, {FP{3, 9}, FP{5, 1}}, {}},
   {42, "translate_surface", DomainKind::disc, {5, 4}, none, ENS, 0.5, {right_half}, {FP{3, 10}, FP{5, 2}}, {}},
   // tongue
@@ -97,8 +97,8 @@ constexpr FapRule kRules[] = {
   {59, "translate_axis", DomainKind::disc, {8, 3}, none, MW,  0.6, {}, {FP{8, 1}, FP{8, 2}, FP{5, 1}}, {}},
   {60, "translate_axis", DomainKind::disc, {8, 4}, none, MW,  0.6, {}, {FP{8, 1}, FP{8, 2}, FP{5, 2}}, {}},
   // nose
-  {61, "translate_surface", DomainKind::disc, {9, 1}, none, ENS, 0.3, {left_half}, {FP{9, 3}, FP{5, 3}}, {}},
-  {62, "translate_surface", DomainKind::disc, {9, 2}, none, ENS, 0.3, {right_half}, {FP{9, 3}, FP{5, 4}}, {}},
+  {61, "translate_axis"   , DomainKind::disc, {9, 1}, none, ENS, 0.3, {left_half}, {FP{9, 3}, FP{5, 3}}, {}},
+  {62, "translate_axis"   , DomainKind::disc, {9, 2}, none, ENS, 0.3, {right_half}, {FP{9, 3}, FP{5, 4}}, {}},
   {63, "translate_axis",    DomainKind::disc, {9, 3}, none, ENS, 0.42, {}, {FP{9, 12}, FP{9, 15}}, {}},
   {64, "translate_axis",    DomainKind::disc, {9, 3}, none, ENS, 0.42, {}, {FP{9, 12}, FP{9, 15}}, {}},
   // ears

@@ -93,37 +93,4 @@ std::vector<double> geodesic_distances(const Mesh& mesh, const VertexFaces& inci
   return T;
 }
 
-std::vector<int> connected_pieces(const Mesh& mesh, int* count) {
-  const auto nv = static_cast<std::size_t>(mesh.V.rows());
-  std::vector<int> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-      parent[static_cast<std::size_t>(x)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-  };
-  std::vector<char> used(nv, 0);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const int a = find(mesh.F(f, 0));
-    for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(mesh.F(f, k))] = 1;
-    for (int k = 1; k < 3; ++k) {
-      const int b = find(mesh.F(f, k));
-      if (a != b) parent[static_cast<std::size_t>(b)] = a;
-    }
-  }
-  std::vector<int> label(nv, -1), root_label(nv, -1);
-  int n = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (!used[v]) continue;
-    const auto r = static_cast<std::size_t>(find(int(v)));
-    if (root_label[r] < 0) root_label[r] = n++;
-    label[v] = root_label[r];
-  }
-  if (count) *count = n;
-  return label;
-}
-
 }  // namespace fae

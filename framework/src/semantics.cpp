@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fae/geodesic.hpp"
+#include "fae/mesh_components.hpp"
 #include "fae/semantics.hpp"
 
 namespace fae {
@@ -103,8 +103,9 @@ Expected<std::vector<int>> disc_domain(const FaceModel& model, const FapRule& ru
 Expected<DeriveReport> derive_semantics(FaceModel& model) {
   DeriveReport report;
   const Mesh& mesh = model.mesh;
-  int piece_count = 0;
-  const std::vector<int> piece = connected_pieces(mesh, &piece_count);
+  const MeshComponents components = connected_components(mesh);
+  const int piece_count = components.count;
+  const std::vector<int>& piece = components.vertex_component;
   auto piece_vertices = [&](int label) {
     std::vector<int> out;
     for (std::size_t v = 0; v < piece.size(); ++v)
@@ -112,11 +113,8 @@ Expected<DeriveReport> derive_semantics(FaceModel& model) {
     return out;
   };
   // The largest piece is taken to be the skin: a feature point on it has no rigid part.
-  std::vector<int> piece_size(static_cast<std::size_t>(piece_count), 0);
-  for (int l : piece)
-    if (l >= 0) ++piece_size[static_cast<std::size_t>(l)];
-  const int skin_piece =
-      piece_count ? int(std::max_element(piece_size.begin(), piece_size.end()) - piece_size.begin()) : -1;
+  const auto& sizes = components.vertex_counts;
+  const int skin_piece = piece_count ? int(std::max_element(sizes.begin(), sizes.end()) - sizes.begin()) : -1;
 
   // Bodies: rigid parts, and the tongue.
   struct RigidRule {

@@ -17,7 +17,4 @@ VertexFaces vertex_faces(const Mesh& mesh);
 std::vector<double> geodesic_distances(const Mesh& mesh, const VertexFaces& incidence, int source,
                                        double limit, const std::function<bool(int)>& allowed = {});
 
-// Connected pieces of the mesh (by shared faces): one label per vertex, -1 for vertices of no face.
-std::vector<int> connected_pieces(const Mesh& mesh, int* count = nullptr);
-
 }  // namespace fae

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "fae/error.hpp"
+#include "fae/face_model.hpp"
 #include "fae/fap_table.hpp"
 #include "fae/fapu.hpp"
 #include "fae/mesh.hpp"
@@ -17,14 +18,15 @@
 namespace fae {
 
 struct MovementInput {
-  const Mesh& neutral;
+  const FaceModel& model;  // the neutral model: mesh, feature points, bodies
   const VertexAdjacency& adjacency;
   const Fapu& fapu;
   const FapInfo& fap;
   Eigen::Vector3d feature_point;   // neutral position of the FAP's feature point
-  Eigen::Vector3d pivot;           // centre of rotation, where the movement has one
-  std::span<const int> domain;     // the vertices the FAP moves
-  std::span<const float> weights;  // one per domain vertex, from the weighting plugin
+  Eigen::Vector3d pivot;           // centre of rotation, where the movement has one (resolved by
+                                   // the rule generator: eyeball centre, 7.1, jaw pivot, tongue axis)
+  std::span<const int> domain;     // the vertices the FAP moves (bodies it carries included)
+  std::span<const float> weights;  // one per domain vertex, in [0, 1]
   const Params& params;
 };
 

@@ -33,3 +33,21 @@ struct Rule {
 };
 
 }  // namespace fae
+
+#include <span>
+
+#include "fae/mesh.hpp"
+
+namespace fae {
+
+// For value F, how much of each interval lies between 0 and F, signed (the FaceDefMesh
+// weights): the effect of F is sum_k coverage[k] * entry[k]. Values beyond the outer
+// borders extend the outer intervals. coverage.size() == rule.intervals().
+void interval_coverage(const Rule& rule, double value, std::span<double> coverage);
+
+// Applies one rule alone to V (model positions, #V x 3), the plain way: displacements are
+// added, rotations turn each vertex about the axis by its angle. The reference the animator
+// is tested against.
+void apply_rule_reference(const Rule& rule, double value, MatrixX3d& V);
+
+}  // namespace fae

@@ -201,19 +201,52 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
   return P.features;
 }
 
-// Closed parts built with either orientation are turned outward (positive volume).
+// Closed parts: faces made consistent across shared edges (breadth first from one face), then
+// turned outward (positive volume).
 void orient_closed_parts(head::MeshBuilder& mesh, std::initializer_list<const char*> names) {
   for (const char* name : names) {
     const int part = mesh.part(name);
-    double volume = 0;
+    std::vector<std::size_t> faces;
     for (std::size_t f = 0; f < mesh.F.size(); ++f)
-      if (mesh.face_part[f] == part) {
-        const auto& t = mesh.F[f];
-        volume += mesh.V[t[0]].dot(mesh.V[t[1]].cross(mesh.V[t[2]]));
+      if (mesh.face_part[f] == part) faces.push_back(f);
+    std::map<std::pair<int, int>, std::vector<std::size_t>> edge_faces;
+    for (std::size_t f : faces)
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.F[f][k], b = mesh.F[f][(k + 1) % 3];
+        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
       }
+    auto runs = [&](std::size_t f, int a, int b) {
+      for (int k = 0; k < 3; ++k)
+        if (mesh.F[f][k] == a && mesh.F[f][(k + 1) % 3] == b) return true;
+      return false;
+    };
+    std::map<std::size_t, bool> done;
+    for (std::size_t seed : faces) {
+      if (done.count(seed)) continue;
+      std::vector<std::size_t> queue{seed};
+      done[seed] = true;
+      while (!queue.empty()) {
+        const std::size_t f = queue.back();
+        queue.pop_back();
+        for (int k = 0; k < 3; ++k) {
+          const int a = mesh.F[f][k], b = mesh.F[f][(k + 1) % 3];
+          for (std::size_t g : edge_faces[{std::min(a, b), std::max(a, b)}]) {
+            if (g == f || done.count(g)) continue;
+            if (runs(g, a, b))
+              std::swap(mesh.F[g][1], mesh.F[g][2]);  // neighbours run a shared edge oppositely
+            done[g] = true;
+            queue.push_back(g);
+          }
+        }
+      }
+    }
+    double volume = 0;
+    for (std::size_t f : faces) {
+      const auto& t = mesh.F[f];
+      volume += mesh.V[t[0]].dot(mesh.V[t[1]].cross(mesh.V[t[2]]));
+    }
     if (volume < 0)
-      for (std::size_t f = 0; f < mesh.F.size(); ++f)
-        if (mesh.face_part[f] == part) std::swap(mesh.F[f][1], mesh.F[f][2]);
+      for (std::size_t f : faces) std::swap(mesh.F[f][1], mesh.F[f][2]);
   }
 }
 

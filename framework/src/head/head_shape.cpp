@@ -90,7 +90,7 @@ Layout make_layout(const HeadShape& s) {
   L.lower_lip_height = 9.5 * s.lip_fullness;
   L.nose_tip_y = -32.0 * s.nose;
   L.nose_tip_z = 29.0 * s.nose;
-  L.subnasale_y = -47.0;
+  L.subnasale_y = -47.0 - 5.0 * (s.nose - 1.0);
   L.chin_y = -114.0 - 6.0 * (s.jaw - 1.0);
   L.jaw_pivot = {0.0, -18.0, -78.0};
   L.spine_top = {0.0, -40.0, -95.0};
