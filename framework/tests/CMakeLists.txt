@@ -44,3 +44,8 @@ add_executable(mesh_test
 )
 target_link_libraries(mesh_test PRIVATE fae::framework fae::testing GTest::gtest_main)
 gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60)
+
+# The built-in head, its semantics, model files and checks.
+add_executable(model_test head_test.cpp model_io_test.cpp)
+target_link_libraries(model_test PRIVATE fae::framework fae::testing GTest::gtest_main)
+gtest_discover_tests(model_test DISCOVERY_TIMEOUT 120)

@@ -96,7 +96,8 @@ struct Placer {
 
 Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& surface,
                                                        const head::Landmarks& lm, const Layout& L,
-                                                       const head::FaceCurves& curves) {
+                                                       const head::FaceCurves& curves,
+                                                       double top_of_skull_z) {
   using head::HeadSurface;
   Placer P{surface, lm, {}};
   auto s_el = [](double e) { return HeadSurface::s_of_elevation(e); };
@@ -196,7 +197,11 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
     const double s = bisect([&](double s) { return P.point(th, s).y() - yh; }, se, s_el(1.3));
     P.pair({11, 3}, {11, 2}, th, s);
   }
-  P.add({11, 4}, 0, 1.0);
+  {
+    // Top of skull: on the midline, between the back and the top of the ears in depth.
+    const double s = bisect([&](double s) { return P.point(-M_PI, s).z() - top_of_skull_z; }, se, 1.0 - 1e-9);
+    P.add({11, 4}, -M_PI, s);
+  }
   P.add({11, 6}, -M_PI, se);
   return P.features;
 }
@@ -269,7 +274,15 @@ Expected<FaceModel> build_head(const HeadOptions& options) {
   const head::Landmarks lm = head::find_landmarks(surface);
   const double stomion_y = surface.point(0, lm.s_mouth).y();
   const head::FaceCurves curves = head::face_curves(L, stomion_y);
-  auto features = place_skin_features(surface, lm, L, curves);
+  // The ears first, on their own, for the depth of the top of the skull (between the back and
+  // the top of the ears).
+  double top_of_skull_z = 0;
+  {
+    head::MeshBuilder ears;
+    head::add_ear(ears, field, L, true, 200);
+    top_of_skull_z = 0.5 * (ears.V[ears.feature.at({10, 1})].z() + ears.V[ears.feature.at({10, 3})].z());
+  }
+  auto features = place_skin_features(surface, lm, L, curves, top_of_skull_z);
   if (!features) return features.error();
 
   const head::Budget budget = head::Budget::of(options.vertices);
@@ -288,7 +301,7 @@ Expected<FaceModel> build_head(const HeadOptions& options) {
   head::add_lid_margins(mesh, skin, skin.eye_l, L.eye_centre_l, L.eye_radius);
   head::add_lid_margins(mesh, skin, skin.eye_r, eye_r, L.eye_radius);
   head::add_mouth_cavity(mesh, skin, field, budget.cavity);
-  head::add_hair(mesh, skin, L, curves);
+  head::add_hair(mesh, skin, L, curves, mesh.feature.at({11, 4}));
   head::add_eyeball(mesh, L, L.eye_centre_l, true, budget.eye);
   head::add_eyeball(mesh, L, eye_r, false, budget.eye);
   head::add_teeth(mesh, field, L, true, budget.teeth);
@@ -335,7 +348,18 @@ Expected<FaceModel> build_head(const HeadOptions& options) {
     m.F.row(static_cast<Eigen::Index>(f)) << mesh.F[f][0], mesh.F[f][1], mesh.F[f][2];
     m.face_part[static_cast<Eigen::Index>(f)] = mesh.face_part[f];
   }
-  m.part_names = mesh.part_names;
+  // Parts numbered in the order their first face appears (as any mesh reader numbers them).
+  {
+    std::vector<int> renumber(mesh.part_names.size(), -1);
+    for (Eigen::Index f = 0; f < m.face_part.size(); ++f) {
+      int& r = renumber[static_cast<std::size_t>(m.face_part[f])];
+      if (r < 0) {
+        r = static_cast<int>(m.part_names.size());
+        m.part_names.push_back(mesh.part_names[static_cast<std::size_t>(m.face_part[f])]);
+      }
+      m.face_part[f] = r;
+    }
+  }
   for (const auto& [id, v] : mesh.feature)
     model.feature_vertex[static_cast<std::size_t>(feature_point_slot(id))] = v;
   for (int k = 0; k < kFeaturePointCount; ++k)

@@ -496,7 +496,8 @@ void add_ear(MeshBuilder& mesh, const HeadShapeField& field, const Layout& L, bo
 // ------------------------------------------------------------------------------------------
 // Hair
 
-void add_hair(MeshBuilder& mesh, const Skin& skin, const Layout& L, const FaceCurves& curves) {
+void add_hair(MeshBuilder& mesh, const Skin& skin, const Layout& L, const FaceCurves& curves,
+              int top_of_skull) {
   const int part = mesh.part("hair");
   const int nv = static_cast<int>(skin.position.size());
   // Skin vertex normals (area weighted).
@@ -546,7 +547,10 @@ void add_hair(MeshBuilder& mesh, const Skin& skin, const Layout& L, const FaceCu
     }
     mesh.face(hair[f[0]], hair[f[1]], hair[f[2]], part);
   }
-  mesh.feature[{11, 5}] = hair[skin.pole()];
+  const int above = hair[static_cast<std::size_t>(top_of_skull)];
+  mesh.V[above] =
+      skin.position[top_of_skull] + Vec3(0, (mesh.V[above] - skin.position[top_of_skull]).norm(), 0);
+  mesh.feature[{11, 5}] = above;
 }
 
 // ------------------------------------------------------------------------------------------

@@ -79,7 +79,9 @@ void add_teeth(MeshBuilder& mesh, const HeadShapeField& field, const Layout& lay
 void add_tongue(MeshBuilder& mesh, const Layout& layout, int vertices);
 void add_ear(MeshBuilder& mesh, const HeadShapeField& field, const Layout& layout, bool left, int vertices);
 // Hair over the scalp: the skin above the hairline, lifted along its normals.
-void add_hair(MeshBuilder& mesh, const Skin& skin, const Layout& layout, const FaceCurves& curves);
+// 11.5 is placed right above 11.4 (skin vertex top_of_skull), a hair's thickness up.
+void add_hair(MeshBuilder& mesh, const Skin& skin, const Layout& layout, const FaceCurves& curves,
+              int top_of_skull);
 void add_spine(MeshBuilder& mesh, const Layout& layout, int vertices);
 
 // Moves p along the field's gradient until it is at least `margin` inside the skin.
