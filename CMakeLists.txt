@@ -47,6 +47,7 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(plugins)
 fae_generate_builtins()
+add_subdirectory(framework/render)
 add_subdirectory(framework/cli)
 
 if(FAE_BUILD_BENCH)
