@@ -44,4 +44,18 @@ struct SemanticsOptions {
 };
 int run_semantics(const HostOptions& host, const SemanticsOptions& options);
 
+struct RenderCommandOptions {
+  std::string model = "builtin";
+  std::string output;
+  std::string view = "front";
+  double yaw = 0, pitch = 0;
+  int width = 800, height = 800;
+  bool feature_points = false;
+  bool labels = true;
+  std::optional<int> fap;  // overlay this FAP's domain weights
+  std::string weighting;
+  std::string texture;
+};
+int run_render(const HostOptions& host, const RenderCommandOptions& options);
+
 }  // namespace fae::cli

@@ -62,6 +62,24 @@ int main(int argc, char** argv) {
   se->add_option("--complete", sem.model, "Instead: a semantics file whose undefined parts to derive");
   se->add_option("-o,--output", sem.output, "Semantics file to write")->required();
 
+  RenderCommandOptions rend;
+  auto* re = app.add_subcommand("render", "Draw a face model to a PNG picture (headless)");
+  re->add_option("MODEL", rend.model, "Semantics file, or builtin[:VERTICES[:SHAPE]] (default: builtin)");
+  re->add_option("-o,--output", rend.output, "PNG file to write")->required();
+  re->add_option("--view", rend.view, "front, side, three_quarter, back or top")->capture_default_str();
+  re->add_option("--yaw", rend.yaw, "Extra turn about the vertical axis, degrees");
+  re->add_option("--pitch", rend.pitch, "Extra tilt, degrees");
+  re->add_option("--width", rend.width, "Image width in pixels")->check(CLI::Range(16, 8192));
+  re->add_option("--height", rend.height, "Image height in pixels")->check(CLI::Range(16, 8192));
+  re->add_flag("--feature-points", rend.feature_points, "Overlay the feature points with their labels");
+  re->add_flag("!--no-labels", rend.labels, "With --feature-points: dots only");
+  re->add_option("--fap", rend.fap, "Overlay FAP N's domain, its weights as a colour map")
+      ->check(CLI::Range(3, 68));
+  re->add_option("--weighting", rend.weighting,
+                 "Weighting plugin for --fap (default: the model's, else fae_bounds)");
+  re->add_option("--texture", rend.texture,
+                 "Texture image (PNG or JPEG) for a model with texture coordinates");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -78,6 +96,7 @@ int main(int argc, char** argv) {
   if (ins->parsed()) return run_inspect(host, inspect);
   if (dec->parsed()) return run_decode(host, decode);
   if (mb->parsed()) return run_model_build(host, build);
+  if (re->parsed()) return run_render(host, rend);
   if (mc->parsed()) return run_model_check(host, check);
   if (se->parsed()) {
     if (sem.model.empty() == (sem.mesh.empty() || sem.feature_points.empty())) {

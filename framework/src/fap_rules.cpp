@@ -12,7 +12,7 @@ constexpr FapuKind IRISD = FapuKind::irisd, MNS = FapuKind::mns, MW = FapuKind::
                    ENS = FapuKind::ens;
 
 // Planes: the lip line (through the mouth corners, containing z), the eye lines, the brow
-// line, the midline, the jaw line (mouth corners to the ear lobes).
+// line, the midline, the jaw line (level with the ear lobes).
 constexpr PlaneRule above_lips{{2, 4}, {2, 5}, 'z', {8, 1}};
 constexpr PlaneRule below_lips{{2, 4}, {2, 5}, 'z', {8, 2}};
 constexpr PlaneRule above_eye_l{{3, 7}, {3, 11}, 'z', {3, 13}};
@@ -25,7 +25,7 @@ constexpr PlaneRule above_lid_l{{3, 13}, {3, 14}, 'z', {4, 3}};
 constexpr PlaneRule above_lid_r{{3, 13}, {3, 14}, 'z', {4, 4}};
 constexpr PlaneRule left_half{{9, 3}, {11, 1}, 'z', {3, 5}};
 constexpr PlaneRule right_half{{9, 3}, {11, 1}, 'z', {3, 6}};
-constexpr PlaneRule below_jaw_line{{2, 4}, {10, 7}, 'x', {2, 1}};
+constexpr PlaneRule below_jaw_line{{10, 7}, {10, 8}, 'z', {2, 1}};  // below the ear lobes
 
 // clang-format off
 constexpr FapRule kRules[] = {

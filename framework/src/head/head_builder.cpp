@@ -77,8 +77,22 @@ struct Placer {
     add(right, -theta, s, side, knot);
   }
   Expected<std::pair<double, double>> at_xy(FeaturePointId id, double x, double y) const {
+    // Newton from the direction of the point; if that fails, from the nearest of a coarse scan.
     double theta = std::atan2(x, 75.0), s = head::HeadSurface::s_of_elevation(std::atan2(y, 80.0));
-    if (!head::param_for_xy(surface, lm, x, y, theta, s))
+    bool found = head::param_for_xy(surface, lm, x, y, theta, s);
+    if (!found) {
+      double best = 1e30, bt = theta, bs = s;
+      for (double t = theta - 0.3; t <= theta + 0.3; t += 0.01)
+        for (double q = s - 0.1; q <= s + 0.1; q += 0.004) {
+          const Vec3 p = head::skin_point(surface, lm, t, q, Side::none);
+          const double d = std::hypot(p.x() - x, p.y() - y);
+          if (d < best) best = d, bt = t, bs = q;
+        }
+      theta = bt;
+      s = bs;
+      found = head::param_for_xy(surface, lm, x, y, theta, s);
+    }
+    if (!found)
       return make_error(ErrorCode::internal,
                         fmt::format("built-in head: cannot place feature point {}", id.str()));
     return std::pair{theta, s};
@@ -136,7 +150,17 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
   // Chin and jaw.
   const double s210 = argmax([&](double s) { return P.point(0, s).z(); }, s_el(-1.2), s_el(-0.78));
   P.add({2, 10}, 0, s210);
-  const double s21 = argmax([&](double s) { return -P.point(0, s).y(); }, HeadSurface::kNeckS + 1e-3, s210);
+  // Bottom of the chin: walking down the midline profile from the chin boss, where the surface
+  // turns from facing forward to facing down (its normal at 45 degrees between them).
+  double s21 = s210;
+  for (double s = s210, step = 2e-4; s > HeadSurface::kNeckS; s -= step) {
+    const Vec3 t = P.point(0, s + step) - P.point(0, s - step);  // upward along the profile
+    const double ny = t.z(), nz = -t.y();                        // outward normal in the y-z plane
+    if (ny <= -nz) {
+      s21 = s;
+      break;
+    }
+  }
   P.add({2, 1}, 0, s21);
   {
     const double y210 = P.point(0, s210).y();
@@ -146,13 +170,15 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
       return r.error();
     const Vec3 gonion(51 * L.shape.face_width * (0.8 + 0.2 * L.shape.jaw), -80, -72);
     const Vec3 d = gonion - L.origin;
-    P.pair({2, 13}, {2, 14}, std::atan2(d.x(), d.z()), s_el(std::atan2(d.y(), std::hypot(d.x(), d.z()))));
+    const double th = std::atan2(d.x(), d.z());
+    P.pair({2, 13}, {2, 14}, th,
+           HeadSurface::s_of_elevation(std::atan2(d.y(), std::hypot(d.x(), d.z())), th));
   }
 
   // Eyelids (outer centres) and eyebrows.
   {
     const Vec3 p31 = P.point(t31, se, Side::upper), p33 = P.point(t31, se, Side::lower);
-    if (auto r = P.pair_xy({3, 13}, {3, 14}, p31.x(), p31.y() + 5.0); !r) return r.error();
+    if (auto r = P.pair_xy({3, 13}, {3, 14}, p31.x(), p31.y() + 4.5); !r) return r.error();
     if (auto r = P.pair_xy({3, 9}, {3, 10}, p33.x(), p33.y() - 4.5); !r) return r.error();
   }
   if (auto r = P.pair_xy({4, 1}, {4, 2}, curves.brow_inner_x, curves.brow(curves.brow_inner_x)); !r)
@@ -202,7 +228,7 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
     const double s = bisect([&](double s) { return P.point(-M_PI, s).z() - top_of_skull_z; }, se, 1.0 - 1e-9);
     P.add({11, 4}, -M_PI, s);
   }
-  P.add({11, 6}, -M_PI, se);
+  P.add({11, 6}, -M_PI, se);  // elevation 0 at every azimuth: y = 3.5.y
   return P.features;
 }
 
@@ -319,6 +345,11 @@ Expected<FaceModel> build_head(const HeadOptions& options) {
       if (name == "skin" || name == "lips" || name == "hair" || name.rfind("ear", 0) == 0 ||
           name == "scalp" || name.rfind("eyebrow", 0) == 0 || name == "nostrils")
         continue;
+      const auto& t = mesh.F[f];
+      const Vec3 c = (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]) / 3.0;
+      if (field(c) > 0.0)
+        std::fprintf(stderr, "  face of %s outside at (%.1f %.1f %.1f) by %.2f\n", name.c_str(), c.x(), c.y(),
+                     c.z(), field(c));
       for (int k : mesh.F[f]) {
         const double d = field(mesh.V[static_cast<std::size_t>(k)]);
         if (d > -0.2) {

@@ -17,13 +17,10 @@ Vec3 push_inside(const HeadShapeField& field, Vec3 p, double margin) {
   for (int it = 0; it < 30; ++it) {
     const double f = field(p);
     if (f <= -margin) break;
-    const double h = 0.02;
-    const Vec3 g(field(p + Vec3(h, 0, 0)) - field(p - Vec3(h, 0, 0)),
-                 field(p + Vec3(0, h, 0)) - field(p - Vec3(0, h, 0)),
-                 field(p + Vec3(0, 0, h)) - field(p - Vec3(0, 0, h)));
-    const double g2 = g.squaredNorm() / (4 * h * h);
+    const Vec3 g = field.gradient(p);
+    const double g2 = g.squaredNorm();
     if (g2 < 1e-12) break;
-    p -= (f + margin + 0.05) * g / (2 * h) / g2;
+    p -= (f + margin + 0.05) / g2 * g;
   }
   return p;
 }
@@ -237,15 +234,56 @@ void add_mouth_cavity(MeshBuilder& mesh, const Skin& skin, const HeadShapeField&
     const int up = skin.vertex(slit.first + k, slit.ring, Side::upper);
     const int lo = skin.vertex(slit.first + k, slit.ring, Side::lower);
     const Vec3 s = 0.5 * (mesh.V[up] + mesh.V[lo]);
-    const double yc = s.y() + 1.0, zc = s.z() - half_depth;
+    // The cross-section shrinks toward the corners, where the cavity closes onto the corner.
+    const double u = 2.0 * k / (n - 1) - 1.0;
+    const double shrink = std::sqrt(std::max(0.0, 1 - u * u));
+    const double depth = half_depth * (0.25 + 0.75 * shrink), height = half_height * (0.2 + 0.8 * shrink);
+    const double yc = s.y() + 1.0, zc = s.z() - depth;
     ring[k].push_back(up);
     for (int r = 1; r < rows; ++r) {
       const double phi = 2 * M_PI * r / rows;
-      const double x = s.x() * (1 + widen * std::pow(std::sin(phi / 2), 2));
-      const Vec3 p(x, yc + half_height * std::sin(phi), zc + half_depth * std::cos(phi));
+      const double x = s.x() * (1 + widen * shrink * std::pow(std::sin(phi / 2), 2));
+      const Vec3 p(x, yc + height * std::sin(phi), zc + depth * std::cos(phi));
       ring[k].push_back(mesh.add(push_inside(field, p, 1.0)));
     }
     ring[k].push_back(lo);
+  }
+  // Faces between inside vertices can still cut through the skin where it is concave (below the
+  // corners): push their inner vertices deeper until every face's middle is inside.
+  {
+    std::vector<char> inner(mesh.V.size(), 0);
+    for (int k = 1; k + 1 < n; ++k)
+      for (int r = 1; r < rows; ++r) inner[static_cast<std::size_t>(ring[k][r])] = 1;
+    for (int pass = 0; pass < 6; ++pass) {
+      bool moved = false;
+      for (int k = 1; k + 1 < n; ++k)
+        for (int r = 0; r < rows; ++r) {
+          const int q[4] = {ring[k][r], ring[k][r + 1], k + 2 < n ? ring[k + 1][r + 1] : ring[k][r + 1],
+                            k + 2 < n ? ring[k + 1][r] : ring[k][r]};
+          const Vec3 c = 0.25 * (mesh.V[q[0]] + mesh.V[q[1]] + mesh.V[q[2]] + mesh.V[q[3]]);
+          if (field(c) < -0.3) continue;
+          for (int v : q)
+            if (inner[static_cast<std::size_t>(v)]) {
+              mesh.V[v] = push_inside(field, mesh.V[v], 1.5 + pass);
+              moved = true;
+            }
+        }
+      // The corner fans.
+      const int corners[2] = {skin.vertex(slit.first, slit.ring), skin.vertex(slit.last, slit.ring)};
+      for (int side = 0; side < 2; ++side) {
+        const auto& col = ring[side == 0 ? 1 : n - 2];
+        for (int r = 0; r < rows; ++r) {
+          const Vec3 c = (mesh.V[corners[side]] + mesh.V[col[r]] + mesh.V[col[r + 1]]) / 3.0;
+          if (field(c) < -0.3) continue;
+          for (int v : {col[r], col[r + 1]})
+            if (inner[static_cast<std::size_t>(v)]) {
+              mesh.V[v] = push_inside(field, mesh.V[v], 1.5 + pass);
+              moved = true;
+            }
+        }
+      }
+      if (!moved) break;
+    }
   }
   auto part_of = [&](int r) {
     const double phi = 2 * M_PI * (r + 0.5) / rows;

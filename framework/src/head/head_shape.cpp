@@ -24,17 +24,22 @@ double sd(const Ellipsoid& e, const Vec3& p) {
 // A lower bound of the distance to the ellipsoid, cheap: to skip far primitives.
 double bound(const Ellipsoid& e, const Vec3& p) { return (p - e.centre).norm() - e.radii.maxCoeff(); }
 
+// Distance to the centre curve (the polyline's nearest point) minus the radius there: no creases
+// or bulges at the joints of the polyline.
 double sd(const Tube& t, const Vec3& p) {
-  double best = 1e30;
+  double best = 1e30, radius = 0;
   for (std::size_t i = 0; i + 1 < t.points.size(); ++i) {
     const Vec3& a = t.points[i];
     const Vec3 ab = t.points[i + 1] - a;
     const double len2 = ab.squaredNorm();
     const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double r = t.radius[i] + u * (t.radius[i + 1] - t.radius[i]);
-    best = std::min(best, (p - (a + u * ab)).norm() - r);
+    const double d2 = (p - (a + u * ab)).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      radius = t.radius[i] + u * (t.radius[i + 1] - t.radius[i]);
+    }
   }
-  return best;
+  return std::sqrt(best) - radius;
 }
 
 double bound(const Tube& t, const Vec3& p) {
@@ -43,7 +48,7 @@ double bound(const Tube& t, const Vec3& p) {
 }
 
 // A tube through control points (Catmull-Rom, `per_span` samples a span), radius likewise.
-Tube make_tube(const std::vector<Vec3>& ctrl, const std::vector<double>& radius, int per_span = 8) {
+Tube make_tube(const std::vector<Vec3>& ctrl, const std::vector<double>& radius, int per_span = 20) {
   Tube t;
   const int n = static_cast<int>(ctrl.size());
   auto at = [&](int i) { return ctrl[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]; };
@@ -86,8 +91,8 @@ Layout make_layout(const HeadShape& s) {
   L.mouth_y = -66.0;
   L.mouth_corner_x = 23.0 * std::sqrt(s.face_width);
   L.mouth_z = 12.0;
-  L.upper_lip_height = 7.5 * s.lip_fullness;
-  L.lower_lip_height = 9.5 * s.lip_fullness;
+  L.upper_lip_height = 7.5 * (0.75 + 0.25 * s.lip_fullness);
+  L.lower_lip_height = 9.5 * (0.75 + 0.25 * s.lip_fullness);
   L.nose_tip_y = -32.0 * s.nose;
   L.nose_tip_z = 29.0 * s.nose;
   L.subnasale_y = -47.0 - 5.0 * (s.nose - 1.0);
@@ -106,26 +111,26 @@ HeadShapeField::HeadShapeField(const Layout& L) : L_(L) {
   cranium_ = {{0, 25, -88}, {76 * fw, 95, 94}};
   face_ = {{0, -35, -47}, {57 * fw, 45, 50}};
   maxilla_ = {{0, -57, -7}, {25 * std::sqrt(fw), 15, 16}};
-  mandible_ = {{0, -83, -9}, {23 * jw, 14, 14}};
+  mandible_ = {{0, -86, -13}, {30 * jw, 16, 15}};
   chin_ = {{0, -101 - 6 * (jw - 1), 0}, {15 * jw, 13 * jw, 11 * jw}};
-  cheekbone_ = {{49 * fw, -9, -26}, {20 * fw, 11, 20}};
-  cheek_ = {{34 * fw, -45, -21}, {18 * fw, 20, 15}};
-  socket_ = {{L.pupil_x, 2, -2}, {17, 12.5, 12}};
+  cheekbone_ = {{48 * fw, -8, -27}, {19 * fw, 10, 19}};
+  cheek_ = {{34 * fw, -46, -22}, {17 * fw, 19, 13}};
+  socket_ = {{L.pupil_x, 2, -2}, {16.5, 11.5, 11.5}};
   lid_radius_ = L.eye_radius + L.lid_thickness;
 
-  const double gx = 51 * fw * (0.8 + 0.2 * jw);
+  const double gx = 47 * fw * (0.8 + 0.2 * jw);
   jaw_ = make_tube({{-gx + 1, -22, -82},
                     {-gx, -80, -72},
-                    {-31 * jw, -104, -30},
+                    {-33 * jw, -101, -21},
                     {0, -106 - 6 * (jw - 1), -4},
-                    {31 * jw, -104, -30},
+                    {33 * jw, -101, -21},
                     {gx, -80, -72},
                     {gx - 1, -22, -82}},
-                   {8, 10, 10.5, 10, 10.5, 10, 8});
+                   {8, 9.5, 9.5, 9.5, 9.5, 9.5, 8});
   neck_ = make_tube({{0, -60, -92}, {0, -150, -93}, {0, -240, -92}}, {58 * std::sqrt(fw), 57, 60}, 2);
   brow_ = make_tube(
-      {{-56 * fw, 14, -30}, {-33 * es, 17, 3.5}, {0, 13, 10}, {33 * es, 17, 3.5}, {56 * fw, 14, -30}},
-      {5, 6.5, 6.5, 6.5, 5});
+      {{-56 * fw, 14, -30}, {-33 * es, 17.5, 2}, {0, 13, 9}, {33 * es, 17.5, 2}, {56 * fw, 14, -30}},
+      {5, 6, 6.5, 6, 5});
   bridge_ = make_tube({{0, 3, 6.5}, {0, -12 * nz, 14 * nz}, {0, -26 * nz, 22 * nz}}, {5.0, 5.2, 6.5}, 6);
   nose_tip_ = {{0, L.nose_tip_y, L.nose_tip_z - 9}, {9, 8, 9}};
   ala_ = {{13.5, -42, 5 + 3 * (nz - 1)}, {8, 7, 8.5}};
@@ -146,25 +151,25 @@ HeadShapeField::HeadShapeField(const Layout& L) : L_(L) {
     lo.push_back({x, L.mouth_y - 4.0 * lf * taper - 0.4, L.mouth_z - 4.6 * lf + arc});
     lr.push_back(0.8 + 4.0 * lf * std::sqrt(taper));
   }
-  upper_lip_ = make_tube(up, ur, 4);
-  lower_lip_ = make_tube(lo, lr, 4);
+  upper_lip_ = make_tube(up, ur, 10);
+  lower_lip_ = make_tube(lo, lr, 10);
 }
 
 double HeadShapeField::operator()(const Vec3& p) const {
   // Mirror: features of the face's left (+x) serve both sides.
   const Vec3 m{std::abs(p.x()), p.y(), p.z()};
   double d = sd(cranium_, p);
-  d = smin(d, sd(face_, p), 22);
+  d = smin(d, sd(face_, p), 26);
   if (bound(maxilla_, p) < d + 10) d = smin(d, sd(maxilla_, p), 10);
-  if (bound(mandible_, p) < d + 10) d = smin(d, sd(mandible_, p), 10);
-  if (bound(jaw_, p) < d + 12) d = smin(d, sd(jaw_, p), 12);
-  if (bound(chin_, p) < d + 8) d = smin(d, sd(chin_, p), 8);
-  if (bound(cheekbone_, m) < d + 14) d = smin(d, sd(cheekbone_, m), 14);
+  if (bound(mandible_, p) < d + 20) d = smin(d, sd(mandible_, p), 20);
+  if (bound(jaw_, p) < d + 14) d = smin(d, sd(jaw_, p), 14);
+  if (bound(chin_, p) < d + 12) d = smin(d, sd(chin_, p), 12);
+  if (bound(cheekbone_, m) < d + 16) d = smin(d, sd(cheekbone_, m), 16);
   if (bound(cheek_, m) < d + 16) d = smin(d, sd(cheek_, m), 16);
   if (bound(neck_, p) < d + 34) d = smin(d, sd(neck_, p), 34);
   if (bound(brow_, p) < d + 9) d = smin(d, sd(brow_, p), 9);
   // Eye socket, then the lids over the eyeball.
-  if (bound(socket_, m) < 5) d = smax(d, -sd(socket_, m), 5);
+  if (bound(socket_, m) < 7) d = smax(d, -sd(socket_, m), 7);
   const double lid = (m - L_.eye_centre_l).norm() - lid_radius_;
   if (lid < d + 3) d = smin(d, lid, 3);
   // Nose.
@@ -181,6 +186,28 @@ double HeadShapeField::operator()(const Vec3& p) const {
     d = smin(d, lips, 3.5);
   }
   return d;
+}
+
+Vec3 HeadShapeField::gradient(const Vec3& p) const {
+  const double h = 0.02;
+  Vec3 g;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 a = p, b = p;
+    a[k] += h;
+    b[k] -= h;
+    g[k] = ((*this)(a) - (*this)(b)) / (2 * h);
+  }
+  return g;
+}
+
+Vec3 HeadShapeField::project(Vec3 p) const {
+  for (int it = 0; it < 3; ++it) {
+    const Vec3 g = gradient(p);
+    const double g2 = g.squaredNorm();
+    if (g2 < 1e-12) break;
+    p -= (*this)(p) / g2 * g;
+  }
+  return p;
 }
 
 }  // namespace fae::head

@@ -57,6 +57,10 @@ class HeadShapeField {
   explicit HeadShapeField(const Layout& layout);
   // Signed distance (approximate, negative inside) to the skin.
   double operator()(const Vec3& p) const;
+  // Its gradient (central differences).
+  Vec3 gradient(const Vec3& p) const;
+  // Moves p along the gradient onto the surface (a few Newton steps).
+  Vec3 project(Vec3 p) const;
 
  private:
   Layout L_;

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <numeric>
+#include <tuple>
 
 namespace fae::head {
 namespace {
@@ -54,14 +56,15 @@ double lid_profile(double u, Side side) {
 }
 
 double mouth_shift(const Landmarks& lm, double theta, double s, Side side) {
-  const double reach = 0.06;
+  const double reach = 0.1;
   const double d = std::abs(s - lm.s_mouth);
   if (d >= reach) return 0;
   const double a = std::abs(theta);
   double shift = 0;
   if (!lm.mouth_line.empty()) {
-    const double beyond = a - lm.theta_mouth;
-    const double line = lm.mouth_line_at(std::min(a, lm.theta_mouth));
+    // The lip line is level out to the cheeks (5.1 is at the height of 8.3), then fades.
+    const double beyond = a - Landmarks::kLineEnd;
+    const double line = lm.mouth_line_at(std::min(a, Landmarks::kLineEnd));
     shift = beyond <= 0 ? line : line * bump(beyond / 0.35);
   }
   shift *= bump(d / reach);
@@ -161,6 +164,9 @@ Landmarks find_landmarks(const HeadSurface& surface) {
     lm.mouth_line[k] = bisect([&](double ds) { return surface.point(th, lm.s_mouth + ds).y() - stomion_y; },
                               -0.08, 0.02, 50);
   }
+  if (std::getenv("FAE_HEAD_DEBUG"))
+    for (std::size_t k = 0; k < lm.mouth_line.size(); k += 8)
+      std::fprintf(stderr, "mouth line %zu %.5f\n", k, lm.mouth_line[k]);
   lm.theta_mouth = 1.0;  // while solving the corner, the line is followed all the way
   lm.theta_mouth = theta_for_x(surface, lm, lm.s_mouth, Side::none, L.mouth_corner_x, 0.02, 0.69);
 
@@ -283,6 +289,8 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   // Square cells: columns / rings = Lt / Ls, columns * rings = target.
   const int columns = std::max(16, static_cast<int>(std::lround(std::sqrt(target * Lt / Ls))));
   const int rings = std::max(10, static_cast<int>(std::lround(target / double(columns))));
+  if (std::getenv("FAE_HEAD_DEBUG"))
+    std::fprintf(stderr, "grid %d columns x %d rings (Lt %.1f Ls %.1f)\n", columns, rings, Lt, Ls);
   auto table = [samples](const std::vector<double>& d, double lo, double hi) {
     return [&d, lo, hi, samples](double x) {
       const double u = std::clamp((x - lo) / (hi - lo) * samples - 0.5, 0.0, samples - 1.0);
@@ -294,8 +302,40 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   std::vector<double> theta_forced{0.0};
   for (const SkinFeature& f : features)
     if (f.knot) theta_forced.push_back(f.theta);
-  skin.theta = place_knots(theta_forced, table(dtheta, -M_PI, M_PI), columns, -M_PI, M_PI, true);
-  skin.s = place_knots({0.0, lm.s_mouth, lm.s_eye}, table(ds_len, 0.0, 1.0), rings, 0.0, 1.0, false);
+  std::vector<double> s_forced{0.0, lm.s_mouth, lm.s_eye};
+  // Two features nearest the same grid point would share a vertex: a column or ring is added
+  // between them, and the knots are placed again.
+  for (int attempt = 0;; ++attempt) {
+    skin.theta = place_knots(theta_forced, table(dtheta, -M_PI, M_PI), columns, -M_PI, M_PI, true);
+    skin.s = place_knots(s_forced, table(ds_len, 0.0, 1.0), rings, 0.0, 1.0, false);
+    auto nearest = [](const std::vector<double>& k, double x, bool periodic) {
+      std::size_t best = 0;
+      double bd = 1e30;
+      for (std::size_t i = 0; i < k.size(); ++i) {
+        const double d = periodic ? std::abs(wrap(k[i] - x)) : std::abs(k[i] - x);
+        if (d < bd) bd = d, best = i;
+      }
+      return static_cast<int>(best);
+    };
+    std::map<std::tuple<int, int, int>, std::size_t> used;
+    bool conflict = false;
+    for (std::size_t fi = 0; fi < features.size(); ++fi) {
+      const SkinFeature& f = features[fi];
+      if (f.s >= 1.0) continue;  // the pole
+      const auto key = std::make_tuple(nearest(skin.theta, f.theta, true), nearest(skin.s, f.s, false),
+                                       static_cast<int>(f.side));
+      auto [it, fresh] = used.emplace(key, fi);
+      if (fresh) continue;
+      const SkinFeature& g = features[it->second];
+      const double e = f.s >= HeadSurface::kNeckS ? HeadSurface::elevation(f.s) : 0.0;
+      if (std::abs(wrap(f.theta - g.theta)) * std::cos(e) > std::abs(f.s - g.s) * 3.5)
+        theta_forced.push_back(wrap(g.theta + 0.5 * wrap(f.theta - g.theta)));
+      else
+        s_forced.push_back(0.5 * (f.s + g.s));
+      conflict = true;
+    }
+    if (!conflict || attempt >= 12) break;
+  }
   const int n = skin.columns(), m = skin.rings();
   auto column_of = [&](double th) {
     return static_cast<int>(
@@ -465,6 +505,45 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   for (std::size_t v = 0; v < skin.vertices.size(); ++v) {
     const SkinVertex& sv = skin.vertices[v];
     skin.position[v] = skin_point(surface, lm, sv.theta, sv.s, sv.side);
+  }
+
+  // Relaxation: rays meet parts of the surface at grazing angles (the sides of the nose, the
+  // jaw) and sample them in slivers; a few rounds of tangential smoothing, each followed by a
+  // projection back onto the surface, even the triangles out. Features, slits, the neck cut and
+  // the crown stay where they are.
+  {
+    std::vector<char> fixed = frozen;
+    for (int v : skin.feature_vertex)
+      if (v >= 0) fixed[static_cast<std::size_t>(v)] = 1;
+    const int rounds = target > 300000 ? 2 : 4;
+    const HeadShapeField& field = surface.field();
+    // Grid neighbours (the four around each vertex, on its own side of a slit).
+    for (int round = 0; round < rounds; ++round) {
+      std::vector<Vec3> next = skin.position;
+      for (int j = 1; j + 1 < m; ++j)
+        for (int i = 0; i < n; ++i)
+          for (Side side : {Side::none, Side::upper}) {
+            const int v = skin.vertex(i, j, side);
+            if (side == Side::upper && v == skin.vertex(i, j)) continue;
+            if (fixed[static_cast<std::size_t>(v)]) continue;
+            const Side below = skin.vertices[v].side == Side::upper ? Side::upper : Side::none;
+            const Side above = skin.vertices[v].side == Side::lower ? Side::lower : Side::none;
+            const Vec3 avg =
+                0.25 *
+                (skin.position[skin.vertex(i - 1, j, skin.vertices[v].side)] +
+                 skin.position[skin.vertex(i + 1, j, skin.vertices[v].side)] +
+                 skin.position[skin.vertex(i, j - 1, below == Side::upper ? Side::none : Side::upper)] +
+                 skin.position[skin.vertex(i, j + 1, above == Side::lower ? Side::none : Side::lower)]);
+            const Vec3 p = skin.position[v];
+            Vec3 g = field.gradient(p);
+            if (g.squaredNorm() < 1e-12) continue;
+            g.normalize();
+            const Vec3 step = avg - p;
+            const Vec3 q = field.project(p + 0.5 * (step - step.dot(g) * g));
+            if (q.allFinite() && std::abs(field(q)) < 0.05) next[v] = q;
+          }
+      skin.position = std::move(next);
+    }
   }
 
   // Faces: quads between rings (upper copies below, lower copies above), split along the

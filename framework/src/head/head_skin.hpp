@@ -26,6 +26,7 @@ struct Landmarks {
   // lips' meeting line at the stomion's height (rings of constant s rise toward the corners).
   std::vector<double> mouth_line;
   static constexpr double kMouthLineMax = 0.7;
+  static constexpr double kLineEnd = 0.62;  // the lip line is level out to here (past 5.1)
   double mouth_line_at(double theta) const;
 };
 

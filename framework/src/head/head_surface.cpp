@@ -5,25 +5,34 @@
 
 namespace fae::head {
 
-double HeadSurface::elevation(double s) {
-  return kLowestElevation + (s - kNeckS) / (1.0 - kNeckS) * (M_PI / 2 - kLowestElevation);
+double HeadSurface::lowest_elevation(double theta) {
+  const double back = 0.5 * (1 - std::cos(theta));  // 0 at the front, 1 at the back
+  return -1.36 + 0.62 * back;
 }
 
-double HeadSurface::s_of_elevation(double e) {
-  return kNeckS + (e - kLowestElevation) / (M_PI / 2 - kLowestElevation) * (1.0 - kNeckS);
+double HeadSurface::elevation(double s, double theta) {
+  if (s <= kEyeS) return lowest_elevation(theta) * (kEyeS - s) / (kEyeS - kNeckS);
+  return (s - kEyeS) / (1.0 - kEyeS) * (M_PI / 2);
+}
+
+double HeadSurface::s_of_elevation(double e, double theta) {
+  if (e <= 0) return kEyeS - e / lowest_elevation(theta) * (kEyeS - kNeckS);
+  return kEyeS + e / (M_PI / 2) * (1.0 - kEyeS);
 }
 
 Ray HeadSurface::ray(double theta, double s) const {
-  double e = 0;
-  Vec3 o = L_.origin;
   if (s >= kNeckS) {
-    e = elevation(s);
-  } else {
-    const double u = std::max(s, 0.0) / kNeckS;  // 1 at the head, 0 at the neck cut
-    e = kLowestElevation * u;
-    o.y() = L_.neck_bottom_y + u * (L_.origin.y() - L_.neck_bottom_y);
+    const double e = elevation(s, theta);
+    return {L_.origin, {std::cos(e) * std::sin(theta), std::sin(e), std::cos(e) * std::cos(theta)}};
   }
-  return {o, {std::cos(e) * std::sin(theta), std::sin(e), std::cos(e) * std::cos(theta)}};
+  // Horizontal, from the height of the head's lowest ring at this azimuth down to the cut.
+  const double e = lowest_elevation(theta);
+  const Ray low{L_.origin, {std::cos(e) * std::sin(theta), std::sin(e), std::cos(e) * std::cos(theta)}};
+  const double top = L_.origin.y() + std::max(cast(low), 0.0) * low.direction.y();
+  const double u = std::max(s, 0.0) / kNeckS;  // 1 at the head, 0 at the cut
+  Vec3 o = L_.origin;
+  o.y() = L_.neck_bottom_y + u * (top - 1.0 - L_.neck_bottom_y);
+  return {o, {std::sin(theta), 0.0, std::cos(theta)}};
 }
 
 double HeadSurface::cast(const Ray& r) const {
