@@ -44,3 +44,10 @@ add_executable(mesh_test
 )
 target_link_libraries(mesh_test PRIVATE fae::framework fae::testing GTest::gtest_main)
 gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60)
+
+# A head from another generator (quad_head.cpp) through `fae semantics` and `fae model check`.
+add_executable(third_party_model_test third_party_model_test.cpp quad_head.cpp)
+target_link_libraries(third_party_model_test PRIVATE fae::framework fae::testing GTest::gtest_main)
+target_compile_definitions(third_party_model_test PRIVATE FAE_EXE="$<TARGET_FILE:fae>")
+add_dependencies(third_party_model_test fae)
+gtest_discover_tests(third_party_model_test DISCOVERY_TIMEOUT 60)
