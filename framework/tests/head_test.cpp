@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <set>
 
+#include "fae/mesh_check.hpp"
 #include "fae/model_check.hpp"
 #include "fae/semantics.hpp"
 
@@ -47,6 +48,9 @@ TEST(Head, EveryResolutionIsACompleteModel) {
     for (int f = kFirstLowLevelFap; f <= kFapCount; ++f) EXPECT_TRUE(m->fap[f].defined) << "FAP " << f;
     const ModelReport report = check_model(*m);
     EXPECT_TRUE(report.ok()) << to_text(report);
+    // Not even a warning: no degenerate, duplicate or flipped face, every vertex used.
+    const MeshCheckReport mesh = check_mesh(m->mesh);
+    EXPECT_TRUE(mesh.problems.empty()) << to_text(mesh);
   }
 }
 

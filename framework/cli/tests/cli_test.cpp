@@ -34,7 +34,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 TEST(Cli, HelpForTheCommandAndEverySubcommand) {
   auto r = fae("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* sub : {"plugins", "inspect", "decode"}) {
+  for (const char* sub : {"plugins", "inspect", "decode", "model", "semantics", "render"}) {
     EXPECT_TRUE(has(r.out, sub)) << r.out;
     auto s = fae(std::string(sub) + " --help");
     EXPECT_EQ(s.code, 0) << sub;
@@ -119,6 +119,63 @@ TEST(Cli, InspectBadInputExitsWith1AndSaysWhere) {
   r = fae("inspect " + other.string());
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.out, "not a FAP stream any plugin reads")) << r.out;
+}
+
+TEST(Cli, ModelBuildCheckAndSemantics) {
+  testing::TempDir tmp;
+  const std::string dir = (tmp.path() / "head").string();
+  auto build = fae("model build --vertices 2000 --shape narrow -o " + dir);
+  ASSERT_EQ(build.code, 0) << build.out;
+  auto check = fae("model check " + dir + "/model.yaml");
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_TRUE(has(check.out, "model check passed")) << check.out;
+  EXPECT_TRUE(has(check.out, "ES0/MW0")) << check.out;
+  // Semantics from the feature points alone: take them from the built model.
+  const std::string text = testing::read_file(dir + "/model.yaml");
+  const auto a = text.find("feature_points:"), b = text.find("bodies:");
+  ASSERT_NE(a, std::string::npos);
+  tmp.write("fp.yaml", text.substr(a, b - a));
+  const std::string out = (tmp.path() / "derived.yaml").string();
+  auto sem = fae("semantics " + dir + "/head.obj --feature-points " + (tmp.path() / "fp.yaml").string() +
+                 " -o " + out);
+  EXPECT_EQ(sem.code, 0) << sem.out;
+  EXPECT_TRUE(has(sem.out, "derived  rigid part eye_l")) << sem.out;
+  auto check2 = fae("model check " + out);
+  EXPECT_EQ(check2.code, 0) << check2.out;
+  // A broken model: the feature point of FAP 3 leaves its domain.
+  std::string broken = text;
+  const auto fap3 = broken.find("\n  3:\n");
+  ASSERT_NE(fap3, std::string::npos);
+  const auto dom = broken.find("domain: ", fap3);
+  const auto eol = broken.find('\n', dom);
+  broken.replace(dom, eol - dom, "domain: \"0-1\"");
+  tmp.write("head/broken.yaml", broken);
+  auto bad = fae("model check " + dir + "/broken.yaml");
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_TRUE(has(bad.out, "FAIL  FAP 3 open_jaw")) << bad.out;
+  EXPECT_TRUE(has(bad.out, "does not hold its feature point")) << bad.out;
+}
+
+TEST(Cli, ModelUsageErrors) {
+  EXPECT_EQ(fae("model build --vertices 10 -o /tmp/x").code, 2);
+  EXPECT_EQ(fae("model build --shape nose=9 -o /tmp/x").code, 2);
+  EXPECT_EQ(fae("model").code, 2);
+  EXPECT_EQ(fae("semantics -o x.yaml").code, 2);
+  auto missing = fae("model check /nonexistent/model.yaml");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_TRUE(has(missing.out, "/nonexistent/model.yaml")) << missing.out;
+}
+
+TEST(Cli, RenderWritesAPicture) {
+  testing::TempDir tmp;
+  const std::string png = (tmp.path() / "side.png").string();
+  auto r = fae("render builtin:2000 -o " + png + " --view side --feature-points --width 200 --height 200");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string bytes = testing::read_file(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(fae("render -o " + png + " --view sideways").code, 2);
+  EXPECT_EQ(fae("render -o " + png + " --fap 99").code, 2);
 }
 
 }  // namespace

@@ -3,8 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 
 #include "fae/head.hpp"
@@ -155,7 +153,7 @@ Expected<std::vector<SkinFeature>> place_skin_features(const head::HeadSurface& 
   double s21 = s210;
   for (double s = s210, step = 2e-4; s > HeadSurface::kNeckS; s -= step) {
     const Vec3 t = P.point(0, s + step) - P.point(0, s - step);  // upward along the profile
-    const double ny = t.z(), nz = -t.y();                        // outward normal in the y-z plane
+    const double ny = -t.z(), nz = t.y();                        // outward normal in the y-z plane
     if (ny <= -nz) {
       s21 = s;
       break;
@@ -338,35 +336,6 @@ Expected<FaceModel> build_head(const HeadOptions& options) {
   head::add_spine(mesh, L, budget.spine);
   orient_closed_parts(mesh,
                       {"eye_l", "eye_r", "teeth_upper", "teeth_lower", "tongue", "ear_l", "ear_r", "spine"});
-  if (std::getenv("FAE_HEAD_DEBUG")) {
-    std::map<std::string, std::pair<int, double>> out;
-    for (std::size_t f = 0; f < mesh.F.size(); ++f) {
-      const std::string& name = mesh.part_names[static_cast<std::size_t>(mesh.face_part[f])];
-      if (name == "skin" || name == "lips" || name == "hair" || name.rfind("ear", 0) == 0 ||
-          name == "scalp" || name.rfind("eyebrow", 0) == 0 || name == "nostrils")
-        continue;
-      const auto& t = mesh.F[f];
-      const Vec3 c = (mesh.V[t[0]] + mesh.V[t[1]] + mesh.V[t[2]]) / 3.0;
-      if (field(c) > 0.0)
-        std::fprintf(stderr, "  face of %s outside at (%.1f %.1f %.1f) by %.2f\n", name.c_str(), c.x(), c.y(),
-                     c.z(), field(c));
-      for (int k : mesh.F[f]) {
-        const double d = field(mesh.V[static_cast<std::size_t>(k)]);
-        if (d > -0.2) {
-          auto& e = out[name];
-          ++e.first;
-          if (d > e.second)
-            std::fprintf(stderr, "  %s at (%.1f %.1f %.1f) %.2f\n", name.c_str(),
-                         mesh.V[static_cast<std::size_t>(k)].x(), mesh.V[static_cast<std::size_t>(k)].y(),
-                         mesh.V[static_cast<std::size_t>(k)].z(), d);
-          e.second = std::max(e.second, d);
-        }
-      }
-    }
-    for (auto& [name, e] : out)
-      std::fprintf(stderr, "outside: %s %d (worst %.2f)\n", name.c_str(), e.first, e.second);
-  }
-
   FaceModel model;
   model.name = "fae-head";
   Mesh& m = model.mesh;

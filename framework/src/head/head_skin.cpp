@@ -3,8 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -164,9 +162,6 @@ Landmarks find_landmarks(const HeadSurface& surface) {
     lm.mouth_line[k] = bisect([&](double ds) { return surface.point(th, lm.s_mouth + ds).y() - stomion_y; },
                               -0.08, 0.02, 50);
   }
-  if (std::getenv("FAE_HEAD_DEBUG"))
-    for (std::size_t k = 0; k < lm.mouth_line.size(); k += 8)
-      std::fprintf(stderr, "mouth line %zu %.5f\n", k, lm.mouth_line[k]);
   lm.theta_mouth = 1.0;  // while solving the corner, the line is followed all the way
   lm.theta_mouth = theta_for_x(surface, lm, lm.s_mouth, Side::none, L.mouth_corner_x, 0.02, 0.69);
 
@@ -289,8 +284,6 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   // Square cells: columns / rings = Lt / Ls, columns * rings = target.
   const int columns = std::max(16, static_cast<int>(std::lround(std::sqrt(target * Lt / Ls))));
   const int rings = std::max(10, static_cast<int>(std::lround(target / double(columns))));
-  if (std::getenv("FAE_HEAD_DEBUG"))
-    std::fprintf(stderr, "grid %d columns x %d rings (Lt %.1f Ls %.1f)\n", columns, rings, Lt, Ls);
   auto table = [samples](const std::vector<double>& d, double lo, double hi) {
     return [&d, lo, hi, samples](double x) {
       const double u = std::clamp((x - lo) / (hi - lo) * samples - 0.5, 0.0, samples - 1.0);
@@ -303,8 +296,8 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   for (const SkinFeature& f : features)
     if (f.knot) theta_forced.push_back(f.theta);
   std::vector<double> s_forced{0.0, lm.s_mouth, lm.s_eye};
-  // Two features nearest the same grid point would share a vertex: a column or ring is added
-  // between them, and the knots are placed again.
+  // Two features nearest the same grid point would share a vertex: each gets a column (or
+  // ring) of its own, and the knots are placed again.
   for (int attempt = 0;; ++attempt) {
     skin.theta = place_knots(theta_forced, table(dtheta, -M_PI, M_PI), columns, -M_PI, M_PI, true);
     skin.s = place_knots(s_forced, table(ds_len, 0.0, 1.0), rings, 0.0, 1.0, false);
@@ -328,10 +321,14 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
       if (fresh) continue;
       const SkinFeature& g = features[it->second];
       const double e = f.s >= HeadSurface::kNeckS ? HeadSurface::elevation(f.s) : 0.0;
-      if (std::abs(wrap(f.theta - g.theta)) * std::cos(e) > std::abs(f.s - g.s) * 3.5)
-        theta_forced.push_back(wrap(g.theta + 0.5 * wrap(f.theta - g.theta)));
-      else
-        s_forced.push_back(0.5 * (f.s + g.s));
+      // Both features get a grid line of their own in the direction they are apart.
+      if (std::abs(wrap(f.theta - g.theta)) * std::cos(e) > std::abs(f.s - g.s) * 3.5) {
+        theta_forced.push_back(f.theta);
+        theta_forced.push_back(g.theta);
+      } else {
+        s_forced.push_back(f.s);
+        s_forced.push_back(g.s);
+      }
       conflict = true;
     }
     if (!conflict || attempt >= 12) break;
@@ -441,9 +438,6 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
                                   pdist(sv.theta, skin.s[std::min(sv.ring + 1, m - 1)], sv.theta, sv.s),
                                   pdist(sv.theta, skin.s[std::max(sv.ring - 1, 0)], sv.theta, sv.s)});
     moves.push_back({best, dt, ds, 2.6 * cell});
-    if (std::getenv("FAE_HEAD_DEBUG"))
-      std::fprintf(stderr, "feature %s moves %.2f cells (dt %.4f ds %.4f)\n", f.id.str().c_str(),
-                   pdist(sv.theta, sv.s, f.theta, f.s) / cell, dt, ds);
   }
   if (!moves.empty()) {
     // Anchors: frozen vertices and other feature vertices near a move must not move.
