@@ -1,4 +1,5 @@
 add_library(fae_framework SHARED
+  src/animator.cpp
   src/error.cpp
   src/face_model.cpp
   src/fap_rules.cpp
@@ -36,6 +37,7 @@ add_library(fae_framework SHARED
   src/rbf_interpolation.cpp
   src/registry.cpp
   src/rule.cpp
+  src/rule_generation.cpp
   src/semantics.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

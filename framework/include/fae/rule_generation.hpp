@@ -1,0 +1,46 @@
+#pragma once
+// Rule generation: once per neutral model, each FAP's weighting plugin weighs its domain and its
+// movement plugin turns the weighted domain into the FAP's Rule (fae/rule.hpp).
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fae/diagnostics.hpp"
+#include "fae/face_model.hpp"
+#include "fae/registry.hpp"
+#include "fae/rule.hpp"
+
+namespace fae {
+
+struct RuleOptions {
+  // Weighting plugin for every FAP (overrides the model's choice); empty: the model's, else
+  // kDefaultWeighting.
+  std::string weighting;
+  std::map<int, std::string> movement;  // per-FAP movement override
+};
+
+inline constexpr const char* kDefaultWeighting = "fae_bounds";
+
+struct RuleSet {
+  std::vector<Rule> rules;            // in stage order (rigid parts, local, head), by FAP within
+  std::array<int, kFapCount + 1> count{};  // rules per FAP
+  Fapu fapu;
+  std::size_t vertex_count = 0;
+};
+
+// Generates the rules of every FAP the model defines. FAPs that cannot be generated (a missing
+// plugin, a movement's error) are errors naming the FAP.
+Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registry, const RuleOptions& options,
+                                 Diagnostics& diagnostics);
+
+// Where a movement turns: the eyeball's centre for eye movements, 7.1 for the head, the jaw
+// pivot for FAP 3 (its params pivot_x/y/z, else the lower teeth's pivot, else between the
+// ear lobes 10.7 and 10.8), the tongue's axis for its roll; else the feature point.
+Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::string& movement);
+
+// Weights of the head rotations: 1 from the bottom of the chin (2.1) up, falling smoothly to
+// 0 at the lowest vertex of the domain (the neck's cut).
+std::vector<float> neck_falloff(const FaceModel& model, const std::vector<int>& domain);
+
+}  // namespace fae

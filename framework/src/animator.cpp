@@ -1,0 +1,264 @@
+#include "fae/animator.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace fae {
+namespace {
+
+// Effect at each border from slopes per interval (entry floats each), 0 at the border 0.
+std::vector<float> effect_at_borders(const std::vector<float>& borders, const std::vector<float>& slope_im,
+                                     std::size_t n, int entry) {
+  const int K = static_cast<int>(borders.size()) - 1;
+  const int z = static_cast<int>(std::find(borders.begin(), borders.end(), 0.0f) - borders.begin());
+  const std::size_t row = n * static_cast<std::size_t>(entry);
+  std::vector<float> at(static_cast<std::size_t>(K + 1) * row, 0.0f);
+  for (int j = z + 1; j <= K; ++j)
+    for (std::size_t q = 0; q < row; ++q)
+      at[static_cast<std::size_t>(j) * row + q] =
+          at[static_cast<std::size_t>(j - 1) * row + q] +
+          (borders[static_cast<std::size_t>(j)] - borders[static_cast<std::size_t>(j - 1)]) *
+              slope_im[static_cast<std::size_t>(j - 1) * row + q];
+  for (int j = z - 1; j >= 0; --j)
+    for (std::size_t q = 0; q < row; ++q)
+      at[static_cast<std::size_t>(j) * row + q] =
+          at[static_cast<std::size_t>(j + 1) * row + q] -
+          (borders[static_cast<std::size_t>(j + 1)] - borders[static_cast<std::size_t>(j)]) *
+              slope_im[static_cast<std::size_t>(j) * row + q];
+  return at;
+}
+
+// Vertex-major rule table -> interval-major.
+std::vector<float> interval_major(const Rule& r) {
+  const std::size_t n = r.vertices.size();
+  const int K = r.intervals(), e = r.entry_size();
+  std::vector<float> out(r.table.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < K; ++k)
+      for (int c = 0; c < e; ++c)
+        out[(static_cast<std::size_t>(k) * n + i) * static_cast<std::size_t>(e) + static_cast<std::size_t>(c)] =
+            r.table[(i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)) * static_cast<std::size_t>(e) +
+                    static_cast<std::size_t>(c)];
+  return out;
+}
+
+// A rotation rule whose per-vertex angle tables are one profile times a scale per vertex.
+bool separable(const Rule& r, std::vector<float>& profile, std::vector<float>& scale) {
+  const std::size_t n = r.vertices.size();
+  const int K = r.intervals();
+  std::size_t ref = 0;
+  double best = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0;
+    for (int k = 0; k < K; ++k) s += std::abs(r.table[i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)]);
+    if (s > best) best = s, ref = i;
+  }
+  if (best <= 0) return false;
+  const float* p = &r.table[ref * static_cast<std::size_t>(K)];
+  double pp = 0;
+  for (int k = 0; k < K; ++k) pp += double(p[k]) * p[k];
+  scale.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* t = &r.table[i * static_cast<std::size_t>(K)];
+    double tp = 0;
+    for (int k = 0; k < K; ++k) tp += double(t[k]) * p[k];
+    const double s = tp / pp;
+    for (int k = 0; k < K; ++k)
+      if (std::abs(t[k] - s * p[k]) > 1e-6 * std::sqrt(pp) + 1e-12) return false;
+    scale[i] = static_cast<float>(s);
+  }
+  float smax = 0;
+  for (float s : scale) smax = std::max(smax, std::abs(s));
+  for (float& s : scale) s /= smax;
+  profile.assign(p, p + K);
+  for (float& v : profile) v *= smax;
+  return true;
+}
+
+Eigen::Quaternionf turn(const Eigen::Vector3f& axis, float angle) {
+  return Eigen::Quaternionf(Eigen::AngleAxisf(angle, axis));
+}
+
+}  // namespace
+
+void Animator::locate(const std::vector<float>& b, double F, int& base, double& offset) noexcept {
+  const int K = static_cast<int>(b.size()) - 1;
+  if (F <= b[0]) {
+    base = 0;
+  } else if (F >= b[static_cast<std::size_t>(K)]) {
+    base = K;
+  } else {
+    base = static_cast<int>(std::upper_bound(b.begin(), b.end(), static_cast<float>(F)) - b.begin()) - 1;
+    base = std::clamp(base, 0, K - 1);
+  }
+  offset = F - b[static_cast<std::size_t>(base)];
+}
+
+Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
+  neutral_.resize(static_cast<std::size_t>(neutral.V.rows()) * 3);
+  for (Eigen::Index v = 0; v < neutral.V.rows(); ++v)
+    for (int c = 0; c < 3; ++c) neutral_[static_cast<std::size_t>(v) * 3 + static_cast<std::size_t>(c)] = float(neutral.V(v, c));
+
+  for (const Rule& r : rules.rules) {
+    Compiled c;
+    c.stage = r.stage;
+    c.fap[0] = r.fap;
+    c.borders[0] = r.borders;
+    c.vertices = r.vertices;
+    c.axis[0] = r.axis.normalized();
+    c.pivot = r.pivot;
+    if (r.kind == RuleKind::displacement) {
+      c.pass = Pass::displace;
+      c.slope[0] = interval_major(r);
+      c.at_border[0] = effect_at_borders(r.borders, c.slope[0], r.vertices.size(), 3);
+    } else {
+      std::vector<float> profile, scale;
+      if (separable(r, profile, scale)) {
+        c.pass = Pass::rotate_shared;
+        c.slope[0] = profile;
+        c.at_border[0] = effect_at_borders(r.borders, profile, 1, 1);
+        c.scale = std::move(scale);
+        // Fuse with the previous pass when it turns the same vertices the same way.
+        if (!passes_.empty()) {
+          Compiled& p = passes_.back();
+          if (p.pass == Pass::rotate_shared && p.stage == c.stage && p.rules < 3 && p.vertices == c.vertices &&
+              (p.pivot - c.pivot).norm() < 1e-6f && p.scale == c.scale) {
+            const int k = p.rules++;
+            p.fap[k] = c.fap[0];
+            p.borders[k] = std::move(c.borders[0]);
+            p.slope[k] = std::move(c.slope[0]);
+            p.at_border[k] = std::move(c.at_border[0]);
+            p.axis[k] = c.axis[0];
+            continue;
+          }
+        }
+      } else {
+        c.pass = Pass::rotate_each;
+        c.slope[0] = interval_major(r);
+        c.at_border[0] = effect_at_borders(r.borders, c.slope[0], r.vertices.size(), 1);
+      }
+    }
+    passes_.push_back(std::move(c));
+  }
+}
+
+void Animator::animate(const FapValues& values, std::span<float> out) const noexcept {
+  std::copy(neutral_.begin(), neutral_.end(), out.begin());
+  float* o = out.data();
+  const float* p0 = neutral_.data();
+  for (const Compiled& c : passes_) {
+    const std::size_t n = c.vertices.size();
+    const std::int32_t* vs = c.vertices.data();
+    switch (c.pass) {
+      case Pass::displace: {
+        const double F = values[static_cast<std::size_t>(c.fap[0])];
+        if (F == 0) break;
+        int base = 0;
+        double off = 0;
+        locate(c.borders[0], F, base, off);
+        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+        const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n * 3;
+        const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n * 3;
+        const float t = static_cast<float>(off);
+        for (std::size_t i = 0; i < n; ++i) {
+          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+          q[0] += at[3 * i] + t * sl[3 * i];
+          q[1] += at[3 * i + 1] + t * sl[3 * i + 1];
+          q[2] += at[3 * i + 2] + t * sl[3 * i + 2];
+        }
+        break;
+      }
+      case Pass::rotate_each: {
+        const double F = values[static_cast<std::size_t>(c.fap[0])];
+        if (F == 0) break;
+        int base = 0;
+        double off = 0;
+        locate(c.borders[0], F, base, off);
+        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+        const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n;
+        const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n;
+        const float t = static_cast<float>(off);
+        const Eigen::Vector3f a = c.axis[0];
+        for (std::size_t i = 0; i < n; ++i) {
+          const float angle = at[i] + t * sl[i];
+          if (angle == 0) continue;
+          const Eigen::Matrix3f R = Eigen::AngleAxisf(angle, a).toRotationMatrix();
+          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+          if (c.stage == RuleStage::local) {
+            const Eigen::Vector3f r = Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
+            Eigen::Map<Eigen::Vector3f>(q) += R * r - r;
+          } else {
+            Eigen::Map<Eigen::Vector3f> m(q);
+            m = c.pivot + R * (Eigen::Vector3f(m) - c.pivot);
+          }
+        }
+        break;
+      }
+      case Pass::rotate_shared: {
+        // The fused turns, first rule first: q = q_last ... q_first.
+        Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
+        bool any = false;
+        for (int r = 0; r < c.rules; ++r) {
+          const double F = values[static_cast<std::size_t>(c.fap[r])];
+          if (F == 0) continue;
+          int base = 0;
+          double off = 0;
+          locate(c.borders[r], F, base, off);
+          const int k = std::min(base, static_cast<int>(c.borders[r].size()) - 2);
+          const float angle = c.at_border[r][static_cast<std::size_t>(base)] + float(off) * c.slope[r][static_cast<std::size_t>(k)];
+          q = turn(c.axis[r], angle) * q;
+          any = true;
+        }
+        if (!any) break;
+        const Eigen::Matrix3f full = q.toRotationMatrix();
+        const Eigen::Quaternionf back = q.conjugate();
+        for (std::size_t i = 0; i < n; ++i) {
+          const float s = c.scale[i];
+          if (s == 0) continue;
+          Eigen::Matrix3f R;
+          if (s == 1.0f) {
+            R = full;
+          } else {
+            const Eigen::Quaternionf& target = s > 0 ? q : back;
+            const float w = std::abs(s);
+            Eigen::Quaternionf qi(1 - w + w * target.w(), w * target.x(), w * target.y(), w * target.z());
+            qi.normalize();
+            R = qi.toRotationMatrix();
+          }
+          float* pq = o + static_cast<std::size_t>(vs[i]) * 3;
+          if (c.stage == RuleStage::local) {
+            const Eigen::Vector3f r = Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
+            Eigen::Map<Eigen::Vector3f>(pq) += R * r - r;
+          } else {
+            Eigen::Map<Eigen::Vector3f> m(pq);
+            m = c.pivot + R * (Eigen::Vector3f(m) - c.pivot);
+          }
+        }
+        break;
+      }
+    }
+  }
+}
+
+MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& values) {
+  MatrixX3d V = neutral.V;
+  MatrixX3d local = MatrixX3d::Zero(V.rows(), 3);
+  for (RuleStage stage : {RuleStage::rigid_parts, RuleStage::local, RuleStage::head}) {
+    if (stage == RuleStage::head) V += local;
+    for (const Rule& r : rules.rules) {
+      if (r.stage != stage) continue;
+      const double F = values[static_cast<std::size_t>(r.fap)];
+      if (stage == RuleStage::local) {
+        MatrixX3d moved = neutral.V;
+        apply_rule_reference(r, F, moved);
+        local += moved - neutral.V;
+      } else {
+        apply_rule_reference(r, F, V);
+      }
+    }
+  }
+  return V;
+}
+
+}  // namespace fae
