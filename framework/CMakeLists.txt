@@ -1,8 +1,16 @@
+# FAE's data files, built into the library (no path to find at run time).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/visemes.yaml FAE_VISEMES_YAML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/expressions.yaml FAE_EXPRESSIONS_YAML)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/builtin_tables.cpp.in ${CMAKE_BINARY_DIR}/generated/builtin_tables.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/visemes.yaml data/expressions.yaml)
+
 add_library(fae_framework SHARED
   src/animator.cpp
+  src/builtin_sequence.cpp
   src/error.cpp
   src/face_model.cpp
   src/fap_rules.cpp
+  src/fap_decoder.cpp
   src/fap_source.cpp
   src/fap_stats.cpp
   src/fap_stream.cpp
@@ -11,6 +19,8 @@ add_library(fae_framework SHARED
   src/feature_point.cpp
   src/geodesic.cpp
   src/head/head_builder.cpp
+  src/high_level_tables.cpp
+  ${CMAKE_BINARY_DIR}/generated/builtin_tables.cpp
   src/head/head_options.cpp
   src/head/head_parts.cpp
   src/head/head_semantics.cpp

@@ -14,3 +14,4 @@ foreach(kernel
     add_dependencies(framework_test fae_plugin_${kernel}_module)  # the RBF interpolation tests
   endif()
 endforeach()
+add_subdirectory(fit/symmetry)
