@@ -7,3 +7,7 @@ target_link_libraries(rbf_bench PRIVATE fae::framework fae::builtins benchmark::
 if(FAE_PLUGIN_MODE STREQUAL "module")
   target_compile_definitions(rbf_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
 endif()
+
+add_executable(weighting_bench weighting_bench.cpp)
+target_link_libraries(weighting_bench PRIVATE fae::framework fae_plugin_fae_bounds fae_plugin_raised_cosine
+                      fae_plugin_geodesic benchmark::benchmark)

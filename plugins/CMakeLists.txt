@@ -15,3 +15,6 @@ foreach(kernel
   endif()
 endforeach()
 add_subdirectory(fit/symmetry)
+add_subdirectory(weighting/fae_bounds)
+add_subdirectory(weighting/raised_cosine)
+add_subdirectory(weighting/geodesic)

@@ -32,7 +32,7 @@ double triangle_update(const Eigen::Vector3d& C, const Eigen::Vector3d& A, doubl
   const double edge = std::min(b + TA, a + TB);
   if (a <= 0 || b <= 0) return edge;
   const double cos_t = (A - C).dot(B - C) / (a * b);
-  if (cos_t <= 0) return edge;  // obtuse at C: edge updates only
+  if (cos_t < 0) return edge;  // obtuse at C: edge updates only
   const double sin2 = std::max(0.0, 1 - cos_t * cos_t);
   const double u = TB - TA;
   const double qa = a * a + b * b - 2 * a * b * cos_t;
