@@ -237,7 +237,8 @@ void add_mouth_cavity(MeshBuilder& mesh, const Skin& skin, const HeadShapeField&
     // The cross-section shrinks toward the corners, where the cavity closes onto the corner.
     const double u = 2.0 * k / (n - 1) - 1.0;
     const double shrink = std::sqrt(std::max(0.0, 1 - u * u));
-    const double depth = half_depth * (0.25 + 0.75 * shrink), height = half_height * (0.2 + 0.8 * shrink);
+    const double depth = half_depth * std::max(0.08, std::pow(shrink, 1.5)),
+                 height = half_height * std::max(0.06, std::pow(shrink, 1.5));
     const double yc = s.y() + 1.0, zc = s.z() - depth;
     ring[k].push_back(up);
     for (int r = 1; r < rows; ++r) {
