@@ -3,10 +3,27 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/visemes.yaml FAE_VISEMES_YAML)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/expressions.yaml FAE_EXPRESSIONS_YAML)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/builtin_tables.cpp.in ${CMAKE_BINARY_DIR}/generated/builtin_tables.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/visemes.yaml data/expressions.yaml)
+# The conformance profiles and manifests, likewise.
+foreach(p simple calibration)
+  string(TOUPPER ${p} P)
+  set(FAE_${P}_PROFILE "")
+  set(FAE_${P}_MANIFEST "")
+  if(EXISTS ${CMAKE_SOURCE_DIR}/profiles/${p}.yaml)
+    file(READ ${CMAKE_SOURCE_DIR}/profiles/${p}.yaml FAE_${P}_PROFILE)
+    file(READ ${CMAKE_SOURCE_DIR}/conformance/${p}/manifest.yaml FAE_${P}_MANIFEST)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                 ${CMAKE_SOURCE_DIR}/profiles/${p}.yaml ${CMAKE_SOURCE_DIR}/conformance/${p}/manifest.yaml)
+  endif()
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/conformance/shipped_profiles.cpp.in
+               ${CMAKE_BINARY_DIR}/generated/shipped_profiles.cpp @ONLY)
 
 add_library(fae_framework SHARED
   src/animator.cpp
   src/builtin_sequence.cpp
+  src/conformance/conformance.cpp
+  src/conformance/simple_checks.cpp
+  ${CMAKE_BINARY_DIR}/generated/shipped_profiles.cpp
   src/error.cpp
   src/face_model.cpp
   src/fap_rules.cpp
@@ -41,10 +58,12 @@ add_library(fae_framework SHARED
   src/mesh_topology.cpp
   src/model_check.cpp
   src/model_io.cpp
+  src/model_source.cpp
   src/plugin.cpp
   src/point_grid.cpp
   src/polygon_triangulation.cpp
   src/rbf_interpolation.cpp
+  src/quad_head.cpp
   src/registry.cpp
   src/rule.cpp
   src/rule_generation.cpp

@@ -7,7 +7,7 @@
 #include "fae/model_check.hpp"
 #include "fae/model_io.hpp"
 #include "fae/semantics.hpp"
-#include "model_source.hpp"
+#include "fae/model_source.hpp"
 
 namespace fae::cli {
 

@@ -4,7 +4,7 @@
 #include "fae/mesh_topology.hpp"
 #include "fae/render.hpp"
 #include "fae/weighting.hpp"
-#include "model_source.hpp"
+#include "fae/model_source.hpp"
 
 namespace fae::cli {
 

@@ -1,7 +1,9 @@
 #pragma once
 // The `fae` subcommands, each in its own file; main.cpp parses the command line into these.
 #include <optional>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "host.hpp"
 
@@ -17,10 +19,17 @@ struct InspectOptions {
 int run_inspect(const HostOptions& host, const InspectOptions& options);
 
 struct DecodeOptions {
-  std::string fap;
+  std::string model = "builtin";
+  std::string fap = "builtin";  // a FAP stream, or the built-in sequence
   std::string format;
   std::optional<double> fps;
-  std::string output_dir;
+  std::string output_dir = "fae-out";
+  std::string weighting;                   // for every FAP; empty: the model's, else fae_bounds
+  std::vector<std::string> fits{"symmetry"};
+  bool obj = true, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
+  std::string view = "front";
+  int width = 480, height = 480;
+  std::int64_t max_frames = 0;  // 0: all
 };
 int run_decode(const HostOptions& host, const DecodeOptions& options);
 
@@ -57,5 +66,13 @@ struct RenderCommandOptions {
   std::string texture;
 };
 int run_render(const HostOptions& host, const RenderCommandOptions& options);
+
+struct ConformanceCommandOptions {
+  std::string profile = "simple";
+  std::vector<std::string> models, weightings, kernels, cases;
+  std::string corpus_dir;
+  bool failures_only = false;
+};
+int run_conformance_command(const HostOptions& host, const ConformanceCommandOptions& options);
 
 }  // namespace fae::cli

@@ -1,8 +1,11 @@
 // fae: the Facial Animation Engine command. Exit codes: 0 success, 1 bad input, 2 bad usage.
 #include <fmt/format.h>
+
+#include <cstdlib>
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "fae/render.hpp"
 
 int main(int argc, char** argv) {
   using namespace fae::cli;
@@ -31,12 +34,25 @@ int main(int argc, char** argv) {
 
   DecodeOptions decode;
   auto* dec = app.add_subcommand("decode", "Decode a FAP stream and animate a face model with it");
-  dec->add_option("--fap", decode.fap, "FAP stream to decode")->required();
-  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")
-      ->type_name("ID");
-  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")
-      ->check(CLI::PositiveNumber);
-  dec->add_option("-o,--output", decode.output_dir, "Output directory")->type_name("DIR");
+  dec->add_option("--model", decode.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")->capture_default_str();
+  dec->add_option("--fap", decode.fap, "FAP stream to decode, or builtin (10 s showing what FAPs do)")
+      ->capture_default_str();
+  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")->type_name("ID");
+  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")->check(CLI::PositiveNumber);
+  dec->add_option("-o,--output", decode.output_dir, "Output directory")->capture_default_str();
+  dec->add_option("--weighting", decode.weighting, "Weighting plugin for every FAP (default: the model's, else fae_bounds)");
+  dec->add_option("--fit", decode.fits, "Fill-in plugins, in order (none: no fill-in)")->capture_default_str();
+  dec->add_flag("!--no-obj", decode.obj, "No OBJ per frame");
+  dec->add_flag("!--no-gltf", decode.gltf, "No glTF animation");
+  dec->add_flag("!--gltf-json", decode.glb, "Write animation.gltf + .bin instead of animation.glb");
+  dec->add_flag("!--no-png", decode.png, "No PNG per frame");
+  dec->add_flag("!--no-sheet", decode.sheet, "No contact sheet");
+  dec->add_flag("!--no-mp4", decode.mp4, "No mp4 (needs ffmpeg)");
+  dec->add_option("--view", decode.view, "View of the pictures: front, side, three_quarter, back, top")
+      ->capture_default_str();
+  dec->add_option("--width", decode.width, "Picture width")->check(CLI::Range(16, 4096));
+  dec->add_option("--height", decode.height, "Picture height")->check(CLI::Range(16, 4096));
+  dec->add_option("--frames", decode.max_frames, "Decode at most N frames")->check(CLI::PositiveNumber);
 
   auto* model = app.add_subcommand("model", "Build the built-in head, or check a face model");
   model->require_subcommand(1);
@@ -80,6 +96,17 @@ int main(int argc, char** argv) {
   re->add_option("--texture", rend.texture,
                  "Texture image (PNG or JPEG) for a model with texture coordinates");
 
+  ConformanceCommandOptions conf;
+  conf.corpus_dir = std::getenv("FAE_CORPUS_DIR") ? std::getenv("FAE_CORPUS_DIR") : FAE_CORPUS_DIR_DEFAULT;
+  auto* co = app.add_subcommand("conformance", "Run a profile's conformance suite on the plugins at hand");
+  co->add_option("--profile", conf.profile, "simple or calibration")->capture_default_str();
+  co->add_option("--model", conf.models, "Model(s) to check (default: the profile's)")->type_name("MODEL");
+  co->add_option("--weighting", conf.weightings, "Weighting plugin(s), or all (default: the profile's)")->type_name("ID");
+  co->add_option("--kernel", conf.kernels, "Calibration: RBF kernel plugin(s), or all")->type_name("ID");
+  co->add_option("--case", conf.cases, "Run only these cases")->type_name("ID");
+  co->add_option("--corpus", conf.corpus_dir, "Directory holding fap/*.fap for the corpus case")->capture_default_str();
+  co->add_flag("--failures", conf.failures_only, "Print only the checks that fail (and the summary)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -94,9 +121,16 @@ int main(int argc, char** argv) {
   }
   if (plugins->parsed()) return run_plugins(host);
   if (ins->parsed()) return run_inspect(host, inspect);
-  if (dec->parsed()) return run_decode(host, decode);
+  if (dec->parsed()) {
+    if (!fae::parse_view_preset(decode.view)) {
+      fmt::print(stderr, "fae decode: --view {}: expected front, side, three_quarter, back or top\n", decode.view);
+      return kBadUsage;
+    }
+    return run_decode(host, decode);
+  }
   if (mb->parsed()) return run_model_build(host, build);
   if (re->parsed()) return run_render(host, rend);
+  if (co->parsed()) return run_conformance_command(host, conf);
   if (mc->parsed()) return run_model_check(host, check);
   if (se->parsed()) {
     if (sem.model.empty() == (sem.mesh.empty() || sem.feature_points.empty())) {

@@ -50,7 +50,7 @@ add_executable(model_test head_test.cpp model_io_test.cpp)
 target_link_libraries(model_test PRIVATE fae::framework fae::testing GTest::gtest_main)
 gtest_discover_tests(model_test DISCOVERY_TIMEOUT 120)
 # A head from another generator (quad_head.cpp) through `fae semantics` and `fae model check`.
-add_executable(third_party_model_test third_party_model_test.cpp quad_head.cpp)
+add_executable(third_party_model_test third_party_model_test.cpp)
 target_link_libraries(third_party_model_test PRIVATE fae::framework fae::testing GTest::gtest_main)
 target_compile_definitions(third_party_model_test PRIVATE FAE_EXE="$<TARGET_FILE:fae>")
 add_dependencies(third_party_model_test fae)

@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 
 #include "fae/model_io.hpp"
-#include "quad_head.hpp"
+#include "fae/quad_head.hpp"
 #include "testing.hpp"
 
 namespace fae {
@@ -66,13 +66,13 @@ class ThirdPartyModel : public ::testing::Test {
   static constexpr double kScale = 1000;
 
   static void SetUpTestSuite() {
-    head_ = std::make_unique<testing::QuadHead>(testing::build_quad_head());
+    head_ = std::make_unique<QuadHead>(build_quad_head());
     dir_ = std::make_unique<testing::TempDir>();
-    const testing::QuadHeadFrame turned{kScale, true}, plain{};
-    dir_->write("quad.obj", testing::quad_head_obj(*head_, turned));
-    dir_->write("quad_fp.yaml", testing::quad_head_feature_points(*head_, turned));
-    dir_->write("plain.obj", testing::quad_head_obj(*head_, plain));
-    dir_->write("plain_fp.yaml", testing::quad_head_feature_points(*head_, plain));
+    const QuadHeadFrame turned{kScale, true}, plain{};
+    dir_->write("quad.obj", quad_head_obj(*head_, turned));
+    dir_->write("quad_fp.yaml", quad_head_feature_points(*head_, turned));
+    dir_->write("plain.obj", quad_head_obj(*head_, plain));
+    dir_->write("plain_fp.yaml", quad_head_feature_points(*head_, plain));
     semantics_ =
         std::make_unique<FaeRun>(fae("semantics " + quoted(path("quad.obj")) + " --feature-points " +
                                      quoted(path("quad_fp.yaml")) + " -o " + quoted(path("model.yaml"))));
@@ -109,16 +109,16 @@ class ThirdPartyModel : public ::testing::Test {
     return model ? std::move(*model) : FaceModel{};
   }
 
-  static std::unique_ptr<testing::QuadHead> head_;
+  static std::unique_ptr<QuadHead> head_;
   static std::unique_ptr<testing::TempDir> dir_;
   static std::unique_ptr<FaeRun> semantics_, plain_semantics_;
 };
-std::unique_ptr<testing::QuadHead> ThirdPartyModel::head_;
+std::unique_ptr<QuadHead> ThirdPartyModel::head_;
 std::unique_ptr<testing::TempDir> ThirdPartyModel::dir_;
 std::unique_ptr<FaeRun> ThirdPartyModel::semantics_, ThirdPartyModel::plain_semantics_;
 
 TEST_F(ThirdPartyModel, TheGeneratorMakesACoarseQuadHeadWithEveryFeaturePointOnItsOwnVertex) {
-  const testing::QuadHead& h = *head_;
+  const QuadHead& h = *head_;
   EXPECT_EQ(h.problem, "");
   EXPECT_GE(h.vertices.size(), 1500u);
   EXPECT_LE(h.vertices.size(), 3000u);

@@ -1,16 +1,17 @@
 #pragma once
 // Where a command's face model comes from: `--model` names a semantics file, or the built-in
-// head as "builtin[:VERTICES[:SHAPE]]" (SHAPE a preset name or key=value,...), the default.
+// head as "builtin[:VERTICES[:SHAPE]]" (SHAPE a preset name or key=value,...), the default, or
+// "quad", the second head of another topology (fae/quad_head.hpp).
 #include <string>
 
 #include "fae/diagnostics.hpp"
 #include "fae/face_model.hpp"
 
-namespace fae::cli {
+namespace fae {
 
 inline constexpr const char* kDefaultModel = "builtin";
 inline constexpr int kDefaultVertices = 10000;
 
 Expected<FaceModel> load_model_source(const std::string& spec, Diagnostics& diagnostics);
 
-}  // namespace fae::cli
+}  // namespace fae

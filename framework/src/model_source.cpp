@@ -1,14 +1,16 @@
-#include "model_source.hpp"
+#include "fae/model_source.hpp"
 
 #include <fmt/format.h>
 #include <charconv>
 
 #include "fae/head.hpp"
 #include "fae/model_io.hpp"
+#include "fae/quad_head.hpp"
 
-namespace fae::cli {
+namespace fae {
 
 Expected<FaceModel> load_model_source(const std::string& spec, Diagnostics& diagnostics) {
+  if (spec == "quad") return quad_head_model();
   if (spec.rfind("builtin", 0) != 0) return load_model(spec, diagnostics);
   std::string_view rest = std::string_view(spec).substr(7);
   HeadOptions options;
@@ -45,4 +47,4 @@ Expected<FaceModel> load_model_source(const std::string& spec, Diagnostics& diag
   return build_head(options);
 }
 
-}  // namespace fae::cli
+}  // namespace fae

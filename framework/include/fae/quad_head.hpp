@@ -1,16 +1,18 @@
 #pragma once
-// A test head from a generator independent of FAE's built-in head (fae/head.hpp): coarse,
+// A second head, from a generator independent of FAE's built-in head (fae/head.hpp): coarse,
 // made mostly of quads, with its own topology and vertex order, standing in for a mesh from
-// another tool. quad_head.cpp describes what it builds. Units are millimetres; positions are
+// another tool (the conformance suites run on it too; model spec "quad"). quad_head.cpp describes what it builds. Units are millimetres; positions are
 // in the standard frame (y up, z toward the viewer, x toward the face's own left) until written.
 #include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
 
+#include "fae/error.hpp"
+#include "fae/face_model.hpp"
 #include "fae/feature_point.hpp"
 
-namespace fae::testing {
+namespace fae {
 
 struct QuadHead {
   std::vector<Eigen::Vector3d> vertices;
@@ -22,6 +24,10 @@ struct QuadHead {
 };
 
 QuadHead build_quad_head();
+
+// The quad head as a face model: its mesh (polygons triangulated), its feature points, and the
+// semantics derived from them alone (fae::derive_semantics).
+Expected<FaceModel> quad_head_model();
 
 // The frame the head is written in: its own (up +y, front +z), or turned so that the face's up is
 // the file's +z and its front the file's -y; then scaled.
@@ -38,4 +44,4 @@ std::string quad_head_obj(const QuadHead& head, const QuadHeadFrame& frame);
 // one line per feature point in standard order (2.1 on line 2).
 std::string quad_head_feature_points(const QuadHead& head, const QuadHeadFrame& frame);
 
-}  // namespace fae::testing
+}  // namespace fae

@@ -32,7 +32,10 @@
 // 72 each, tongue 86, teeth 54 each, spine 34) and 2682 faces, 2462 of them quads, the rest the
 // triangle fans at the poles. Coarse on purpose: the nose and lips are blocky, the eyes' inner
 // corners are not set back behind the corneas, and the under-chin is a single band of quads.
-#include "quad_head.hpp"
+#include "fae/quad_head.hpp"
+
+#include "fae/mesh_io.hpp"
+#include "fae/semantics.hpp"
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
@@ -41,7 +44,7 @@
 #include <functional>
 #include <map>
 
-namespace fae::testing {
+namespace fae {
 namespace {
 
 using V3 = Eigen::Vector3d;
@@ -589,4 +592,18 @@ std::string quad_head_feature_points(const QuadHead& head, const QuadHeadFrame& 
   return out;
 }
 
-}  // namespace fae::testing
+Expected<FaceModel> quad_head_model() {
+  const QuadHead head = build_quad_head();
+  if (!head.problem.empty()) return make_error(ErrorCode::internal, "quad head: " + head.problem);
+  Diagnostics diag;
+  auto mesh = parse_obj(quad_head_obj(head, QuadHeadFrame{}), "quad-head.obj", diag);
+  if (!mesh) return mesh.error();
+  FaceModel model;
+  model.name = "fae-quad-head";
+  model.mesh = std::move(*mesh);
+  model.feature_vertex = head.feature;
+  if (auto r = derive_semantics(model); !r) return r.error();
+  return model;
+}
+
+}  // namespace fae

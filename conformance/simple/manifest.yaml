@@ -1,0 +1,62 @@
+# Simple profile conformance: the one list of cases. Each case names what it checks, the
+# tolerance, and the inputs; `models: default` means the profile's models. Every case runs on
+# every model given (or the profile's), with the weighting plugin given (or the profile's).
+# Units: FAPU of the model for distances, radians for angles, fractions for strain.
+suite: simple
+cases:
+  - id: neutral_bit_exact
+    check: neutral
+    what: all FAPs zero leave the mesh bit-exact
+
+  - id: translation_moves_feature_point
+    check: translation
+    what: each translation FAP alone moves its feature point by value x FAPU along its axis
+    values: [-0.5, -0.2, 0.2, 0.5]   # of the FAP's default range (positive only for unidirectional FAPs)
+    tolerance: 1.0e-3                # FAPU, along the axis
+    surface_tolerance: 0.05          # surface-following movements: distance from the neutral surface, of the displacement
+
+  - id: rotation_is_exact
+    check: rotation
+    what: each rotation FAP turns its part by exactly value x 1e-5 rad about its pivot
+    values: [-0.5, -0.1, 0.1, 0.5]
+    tolerance: 1.0e-6                # rad
+
+  - id: outside_domain_stays
+    check: outside_domain
+    what: vertices outside a FAP's domain (and the bodies it carries) stay put, bit-exact
+    values: [-0.5, 0.5]
+
+  - id: full_range_sweep
+    check: sweep
+    what: every FAP alone across its full default range keeps the face sound
+    steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
+    strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|
+    lips_tolerance: 0.02             # MNS0: how far the inner lip contours may cross
+    eyelid_tolerance: 0.01           # of the eyeball radius
+
+  - id: corpus_files
+    check: corpus
+    what: every frame of every corpus file decodes soundly (symmetry fill-in on)
+    strain: 4.0
+    lips_tolerance: 0.02
+    eyelid_tolerance: 0.01
+
+  - id: mirror_symmetry
+    check: mirror
+    what: a left FAP on the mirrored model equals the mirrored right FAP
+    values: [0.3]
+    tolerance: 1.0e-3                # FAPU
+
+  - id: masked_faps_hold
+    check: hold
+    what: FAPs masked out keep their last value
+
+  - id: viseme_blend
+    check: viseme_blend
+    what: FAP 1 blends two visemes as v1 * blend/63 + v2 * (1 - blend/63)
+    tolerance: 1.0e-9
+
+  - id: expression_blend
+    check: expression_blend
+    what: FAP 2 adds two expressions as e1 * intensity1/63 + e2 * intensity2/63
+    tolerance: 1.0e-9

@@ -1,0 +1,76 @@
+#pragma once
+// The conformance runner's checks (private to the library).
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "fae/animator.hpp"
+#include "fae/conformance.hpp"
+#include "fae/face_model.hpp"
+#include "fae/rule_generation.hpp"
+
+namespace fae::conformance {
+
+// A model with its rules for one weighting plugin, and what the checks measure it against.
+struct Subject {
+  std::string model_spec, weighting;
+  FaceModel model;
+  RuleSet rules;
+  std::unique_ptr<Animator> animator;
+  Fapu fapu;
+  std::vector<float> neutral;                          // 3 floats a vertex
+  std::vector<std::array<int, 2>> edges;
+  std::vector<double> edge_length;                     // neutral
+  std::vector<std::vector<int>> face_neighbours;       // faces sharing an edge
+  std::vector<char> neutral_fold;                      // faces already folded at neutral
+  std::array<std::vector<char>, kFapCount + 1> moved;  // per FAP: domain and carried bodies
+  std::vector<int> lid_vertices;                       // domains of the eyelid FAPs
+  std::string label() const { return model_spec + " " + weighting; }
+};
+
+// What the sound-face checks found on one frame.
+struct Soundness {
+  bool finite = true;
+  int folds = 0;             // faces folded over their neighbours (and not at neutral)
+  double lid_depth = 0;      // deepest lid vertex inside an eyeball, of its radius
+  double lip_crossing = 0;   // how far an upper inner lip point went below its lower one, of MNS0
+  double strain = 0;         // largest |edge length / neutral length - 1|
+};
+
+class Runner {
+ public:
+  Runner(const Registry& registry, const ConformanceProfile& profile, const ConformanceOptions& options,
+         std::function<void(ConformanceLine)> emit);
+  Expected<void> run(const ConformanceCase& c);
+
+ private:
+  Expected<Subject*> subject(const std::string& model, const std::string& weighting);
+  std::vector<std::string> models() const;
+  std::vector<std::string> weightings() const;
+  void line(const ConformanceCase& c, const std::string& subject, bool pass, std::string figure);
+
+  Expected<void> neutral(const ConformanceCase& c);
+  Expected<void> translation(const ConformanceCase& c);
+  Expected<void> rotation(const ConformanceCase& c);
+  Expected<void> outside_domain(const ConformanceCase& c);
+  Expected<void> sweep(const ConformanceCase& c);
+  Expected<void> corpus(const ConformanceCase& c);
+  Expected<void> mirror(const ConformanceCase& c);
+  Expected<void> hold(const ConformanceCase& c);
+  Expected<void> viseme_blend(const ConformanceCase& c);
+  Expected<void> expression_blend(const ConformanceCase& c);
+
+  const Registry& registry_;
+  const ConformanceProfile& profile_;
+  const ConformanceOptions& options_;
+  std::function<void(ConformanceLine)> emit_;
+  std::map<std::string, std::unique_ptr<Subject>> subjects_;
+};
+
+Soundness soundness(const Subject& s, std::span<const float> positions, const FapValues& values);
+// Sound within a case's bounds (strain, lips_tolerance, eyelid_tolerance).
+bool sound(const Soundness& q, const ConformanceCase& c);
+std::string describe(const Soundness& q);
+
+}  // namespace fae::conformance
