@@ -14,3 +14,11 @@ foreach(kernel
     add_dependencies(framework_test fae_plugin_${kernel}_module)  # the RBF interpolation tests
   endif()
 endforeach()
+
+# movement: the shared plumbing is movement/movement_plugin.hpp; movement/testing holds what
+# their tests share (docs/movements.md).
+add_subdirectory(movement/testing)
+foreach(movement
+    translate_axis translate_surface rotate_rigid jaw rotate_weighted_x dilate_pupil tongue_roll)
+  add_subdirectory(movement/${movement})
+endforeach()

@@ -1,0 +1,1 @@
+fae_add_plugin(KIND movement ID rotate_weighted_x SOURCES rotate_weighted_x.cpp TESTS rotate_weighted_x_test.cpp TEST_LIBS fae_movement_testing)

@@ -1,0 +1,1 @@
+fae_add_plugin(KIND movement ID translate_surface SOURCES translate_surface.cpp TESTS translate_surface_test.cpp TEST_LIBS fae_movement_testing fae_plugin_translate_axis)

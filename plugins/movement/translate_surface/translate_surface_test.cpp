@@ -1,0 +1,191 @@
+// translate_surface: the feature point's x (or y) moves by exactly F * FAPU while it stays near
+// the neutral surface (where plain translate_axis leaves the skull), weighted vertices move by
+// their share over their own part of the surface, other vertices stay; errors name the cause.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "movement_testing.hpp"
+
+namespace fae {
+const PluginDescriptor& builtin_descriptor_translate_surface();
+const PluginDescriptor& builtin_descriptor_translate_axis();
+
+namespace {
+
+using namespace movement_testing;
+
+std::unique_ptr<Movement> plugin() { return make(builtin_descriptor_translate_surface()); }
+
+const std::vector<int>& skin_faces() {
+  static const std::vector<int> faces =
+      faces_of_parts(head().mesh, {"skin", "eyebrow_l", "eyebrow_r", "scalp"});
+  return faces;
+}
+
+TEST(TranslateSurface, FeaturePointMovesByExactlyTheValue) {
+  for (int fap : {31, 32, 33, 34, 35, 36, 37, 38, 41, 42}) {
+    SCOPED_TRACE("FAP " + std::to_string(fap));
+    const Case c = head_case(fap);
+    auto rule = plugin()->generate(c.input());
+    ASSERT_TRUE(rule) << rule.error().message;
+    EXPECT_EQ(rule->kind, RuleKind::displacement);
+    EXPECT_EQ(rule->stage, RuleStage::local);
+    EXPECT_NE(std::find(rule->borders.begin(), rule->borders.end(), 0.0f), rule->borders.end());
+    const FapInfo& info = fap_info(fap);
+    const int fv = c.model->vertex_of(info.feature_point), axis = info.axis();
+    const double unit = c.fapu.unit(info.unit);
+    const Rule fp = restricted(*rule, {fv});
+    for (double F = -1.5 * info.default_range_fapu(); F <= 1.5 * info.default_range_fapu(); F += 7.3) {
+      const MatrixX3d V = applied(fp, F, c.model->mesh.V);
+      ASSERT_NEAR(V(fv, axis) - c.model->mesh.V(fv, axis), F * unit * info.sign(), 1e-3 * unit)
+          << "F = " << F;
+      ASSERT_EQ(V(fv, 1 - axis), c.model->mesh.V(fv, 1 - axis));
+    }
+    std::cout << "[ info ] FAP " << fap << ": " << rule->intervals() << " intervals\n";
+  }
+}
+
+// Raising a brow by 300 ENS (about 14 mm on the head) moves it back over the forehead: it stays
+// within 0.6 mm of the neutral skin where translate_axis ends 4 mm or more in front of it.
+TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
+  const FaceModel& m = head();
+  auto axis_plugin = make(builtin_descriptor_translate_axis());
+  struct Check {
+    int fap;
+    std::vector<double> values;
+    double axis_leaves;  // translate_axis is at least this far off at the largest |F|
+  };
+  const Check checks[] = {{31, {-300, -150, 150, 300}, 4.0}, {32, {-300, 150, 300}, 4.0},
+                          {33, {-200, 100, 300}, 4.0},       {34, {-200, 100, 300}, 4.0},
+                          {35, {-300, 150, 300}, 4.0},       {36, {-300, 300}, 4.0},
+                          {37, {-300, -150, 150, 300}, 4.0}, {38, {-300, 150}, 4.0},
+                          {41, {50, 100, 200}, 1.0},         {42, {50, 100, 200}, 1.0}};
+  for (const Check& k : checks) {
+    SCOPED_TRACE("FAP " + std::to_string(k.fap));
+    const Case c = head_case(k.fap);
+    auto surface = plugin()->generate(c.input());
+    auto straight = axis_plugin->generate(c.input());
+    ASSERT_TRUE(surface && straight);
+    const int fv = m.vertex_of(fap_info(k.fap).feature_point);
+    const Rule s1 = restricted(*surface, {fv}), a1 = restricted(*straight, {fv});
+    double widest = 0, axis_off = 0;
+    for (double F : k.values) {
+      const double ds =
+          distance_to_surface(m.mesh, applied(s1, F, m.mesh.V).row(fv).transpose(), skin_faces());
+      const double da =
+          distance_to_surface(m.mesh, applied(a1, F, m.mesh.V).row(fv).transpose(), skin_faces());
+      EXPECT_LT(ds, 0.6) << "F = " << F << " (translate_axis: " << da << ")";
+      if (std::abs(F) >= widest) {
+        widest = std::abs(F);
+        axis_off = std::max(axis_off, da);
+      }
+    }
+    EXPECT_GT(axis_off, k.axis_leaves);
+  }
+}
+
+TEST(TranslateSurface, DomainStaysCloserToTheSurfaceThanAStraightMove) {
+  const FaceModel& m = head();
+  const Case c = head_case(33);
+  auto surface = plugin()->generate(c.input());
+  auto straight = make(builtin_descriptor_translate_axis())->generate(c.input());
+  ASSERT_TRUE(surface && straight);
+  for (double F : {-150.0, 200.0}) {
+    const MatrixX3d Vs = applied(*surface, F, m.mesh.V), Va = applied(*straight, F, m.mesh.V);
+    double sum_s = 0, sum_a = 0;
+    for (int v : c.domain) {
+      sum_s += distance_to_surface(m.mesh, Vs.row(v).transpose(), skin_faces());
+      sum_a += distance_to_surface(m.mesh, Va.row(v).transpose(), skin_faces());
+    }
+    EXPECT_LT(sum_s, 0.25 * sum_a) << "F = " << F;
+  }
+}
+
+TEST(TranslateSurface, WeightsAndOtherVertices) {
+  Case c = head_case(31);
+  const MatrixX3d& V0 = c.model->mesh.V;
+  for (std::size_t i = 0; i < c.weights.size(); ++i) c.weights[i] = static_cast<float>((i % 3) / 2.0);
+  auto rule = plugin()->generate(c.input());
+  ASSERT_TRUE(rule) << rule.error().message;
+  const double F = 240, unit = c.fapu.unit(FapuKind::ens);
+  const MatrixX3d V = applied(*rule, F, V0);
+  std::vector<char> in(static_cast<std::size_t>(V0.rows()), 0);
+  for (std::size_t i = 0; i < c.domain.size(); ++i) {
+    const int v = c.domain[i];
+    in[static_cast<std::size_t>(v)] = 1;
+    EXPECT_NEAR(V(v, 1) - V0(v, 1), c.weights[i] * F * unit, 1e-3 * unit) << "vertex " << v;
+    EXPECT_EQ(V(v, 0), V0(v, 0));
+    if (c.weights[i] == 0) {
+      EXPECT_EQ(V.row(v), V0.row(v));
+    }
+  }
+  for (Eigen::Index v = 0; v < V0.rows(); ++v) {
+    if (!in[static_cast<std::size_t>(v)]) {
+      ASSERT_EQ(V.row(v), V0.row(v)) << "vertex " << v;
+    }
+  }
+}
+
+TEST(TranslateSurface, HandMadeDomeStaysOnTheDome) {
+  // A dome z = sqrt(R^2 - x^2 - y^2) - R, R = 60, on a 2 mm grid; the domain is a patch near the
+  // middle, 4.1 at its centre; ENS0 = 48 mm as on a face. Moving it 10 mm up or down must keep
+  // every vertex on the dome.
+  const double R = 60;
+  auto dome = [R](double x, double y) { return std::sqrt(R * R - x * x - y * y) - R; };
+  Mesh mesh = height_field(dome, -40, 40, -40, 40, 41, 41);
+  const int centre = 20 * 41 + 20;  // (0, 0)
+  std::vector<int> domain;
+  for (int j = 16; j <= 24; ++j)
+    for (int i = 16; i <= 24; ++i) domain.push_back(j * 41 + i);
+  FaceModel model = model_of(mesh, {{{4, 1}, centre}});
+  Fapu fapu;
+  fapu.ens0 = 48;
+  const double ens = 48.0 / 1024;
+  const Case c = model_case(model, 31, domain, Eigen::Vector3d::Zero(), &fapu);
+  auto rule = plugin()->generate(c.input());
+  ASSERT_TRUE(rule) << rule.error().message;
+  for (double F : {-10 / ens, 4 / ens, 10 / ens}) {
+    const MatrixX3d V = applied(*rule, F, mesh.V);
+    for (int v : domain) {
+      EXPECT_NEAR(V(v, 1), mesh.V(v, 1) + F * ens, 1e-5);
+      // Within the tabulation's default tolerance (2 FAPU) plus the chordal sag of the grid
+      // (<= 0.01 mm over 2 mm cells) and the smoothing.
+      ASSERT_NEAR(V(v, 2), dome(V(v, 0), V(v, 1)), 2 * ens + 0.015) << "vertex " << v << " F = " << F;
+    }
+  }
+}
+
+TEST(TranslateSurface, Errors) {
+  {
+    const Case c = head_case(16);  // push_b_lip: forward, along z
+    auto rule = plugin()->generate(c.input());
+    ASSERT_FALSE(rule);
+    EXPECT_TRUE(has(rule.error().message, "FAP 16 push_b_lip")) << rule.error().message;
+    EXPECT_TRUE(has(rule.error().message, "needs a FAP along x or y")) << rule.error().message;
+  }
+  {
+    Case c = head_case(31);
+    c.params["smoothing"] = -1;
+    auto rule = plugin()->generate(c.input());
+    ASSERT_FALSE(rule);
+    EXPECT_TRUE(has(rule.error().message, "parameter smoothing")) << rule.error().message;
+  }
+  {
+    Case c = head_case(31);
+    c.fapu.ens0 = 0;
+    auto rule = plugin()->generate(c.input());
+    ASSERT_FALSE(rule);
+    EXPECT_TRUE(has(rule.error().message, "FAPU ENS")) << rule.error().message;
+  }
+  {
+    Case c = head_case(41);
+    c.domain.pop_back();
+    auto rule = plugin()->generate(c.input());
+    ASSERT_FALSE(rule);
+    EXPECT_TRUE(has(rule.error().message, "weights")) << rule.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace fae
