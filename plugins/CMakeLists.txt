@@ -18,3 +18,11 @@ add_subdirectory(fit/symmetry)
 add_subdirectory(weighting/fae_bounds)
 add_subdirectory(weighting/raised_cosine)
 add_subdirectory(weighting/geodesic)
+
+# movement: the shared plumbing is movement/movement_plugin.hpp; movement/testing holds what
+# their tests share (docs/movements.md).
+add_subdirectory(movement/testing)
+foreach(movement
+    translate_axis translate_surface rotate_rigid jaw rotate_weighted_x dilate_pupil tongue_roll)
+  add_subdirectory(movement/${movement})
+endforeach()
