@@ -48,6 +48,7 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 fae_generate_builtins()
 add_subdirectory(framework/render)
+add_subdirectory(framework/sinks)
 add_subdirectory(framework/cli)
 
 if(FAE_BUILD_BENCH)

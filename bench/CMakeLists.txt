@@ -7,3 +7,6 @@ target_link_libraries(rbf_bench PRIVATE fae::framework fae::builtins benchmark::
 if(FAE_PLUGIN_MODE STREQUAL "module")
   target_compile_definitions(rbf_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
 endif()
+
+add_executable(sinks_bench sinks_bench.cpp)
+target_link_libraries(sinks_bench PRIVATE fae::sinks benchmark::benchmark)
