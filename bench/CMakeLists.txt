@@ -11,3 +11,6 @@ endif()
 add_executable(weighting_bench weighting_bench.cpp)
 target_link_libraries(weighting_bench PRIVATE fae::framework fae_plugin_fae_bounds fae_plugin_raised_cosine
                       fae_plugin_geodesic benchmark::benchmark)
+
+add_executable(sinks_bench sinks_bench.cpp)
+target_link_libraries(sinks_bench PRIVATE fae::sinks benchmark::benchmark)
