@@ -12,9 +12,9 @@
 #include "fae/fap_stream.hpp"
 #include "fae/fit.hpp"
 #include "fae/frame_sink.hpp"
+#include "fae/model_source.hpp"
 #include "fae/progress.hpp"
 #include "fae/rule_generation.hpp"
-#include "fae/model_source.hpp"
 
 namespace fae::cli {
 namespace {
@@ -81,7 +81,8 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
     FapDecoder decoder(builtin_high_level_tables(), std::move(fits));
 
     // Sinks.
-    const std::filesystem::path out = o.output_dir.empty() ? std::filesystem::path("fae-out") : o.output_dir;
+    const std::filesystem::path out =
+        o.output_dir.empty() ? std::filesystem::path("fae-out") : std::filesystem::path(o.output_dir);
     MultiSink sinks;
     if (o.obj) sinks.add(make_obj_sequence_sink({out / "obj", "frame_", 6}));
     if (o.gltf) {
@@ -102,9 +103,10 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
     }
     SequenceInfo seq;
     seq.fps = info.fps;
-    seq.frames = o.max_frames > 0 && info.frame_count ? std::min<std::int64_t>(*info.frame_count, o.max_frames)
-                 : info.frame_count                   ? *info.frame_count
-                                                      : -1;
+    seq.frames = o.max_frames > 0 && info.frame_count
+                     ? std::min<std::int64_t>(*info.frame_count, o.max_frames)
+                 : info.frame_count ? *info.frame_count
+                                    : -1;
     seq.name = info.name;
     check(sinks.begin(model.mesh, seq), diag, host);
 
@@ -133,9 +135,11 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       fmt::print("decoded {} frames of {} ({} fps) on {} ({} vertices)\n", frames,
                  o.fap.empty() || o.fap == "builtin" ? std::string("the built-in sequence") : o.fap, info.fps,
                  o.model, animator.vertex_count());
-      fmt::print("rules: {} for {} FAPs in {:.2f} s; animation {:.3f} ms a frame; {:.1f} s in all\n", rules.rules.size(),
+      fmt::print("rules: {} for {} FAPs in {:.2f} s; animation {:.3f} ms a frame; {:.1f} s in all\n",
+                 rules.rules.size(),
                  std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
-                 std::chrono::duration<double>(t1 - t0).count(), frames ? 1000 * animate_s / double(frames) : 0.0, total);
+                 std::chrono::duration<double>(t1 - t0).count(),
+                 frames ? 1000 * animate_s / double(frames) : 0.0, total);
       for (const std::string& line : sinks.report()) fmt::print("wrote {}\n", line);
     }
     return kOk;

@@ -37,8 +37,10 @@ std::vector<float> interval_major(const Rule& r) {
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < K; ++k)
       for (int c = 0; c < e; ++c)
-        out[(static_cast<std::size_t>(k) * n + i) * static_cast<std::size_t>(e) + static_cast<std::size_t>(c)] =
-            r.table[(i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)) * static_cast<std::size_t>(e) +
+        out[(static_cast<std::size_t>(k) * n + i) * static_cast<std::size_t>(e) +
+            static_cast<std::size_t>(c)] =
+            r.table[(i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)) *
+                        static_cast<std::size_t>(e) +
                     static_cast<std::size_t>(c)];
   return out;
 }
@@ -51,7 +53,8 @@ bool separable(const Rule& r, std::vector<float>& profile, std::vector<float>& s
   double best = -1;
   for (std::size_t i = 0; i < n; ++i) {
     double s = 0;
-    for (int k = 0; k < K; ++k) s += std::abs(r.table[i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)]);
+    for (int k = 0; k < K; ++k)
+      s += std::abs(r.table[i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)]);
     if (s > best) best = s, ref = i;
   }
   if (best <= 0) return false;
@@ -98,7 +101,8 @@ void Animator::locate(const std::vector<float>& b, double F, int& base, double& 
 Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
   neutral_.resize(static_cast<std::size_t>(neutral.V.rows()) * 3);
   for (Eigen::Index v = 0; v < neutral.V.rows(); ++v)
-    for (int c = 0; c < 3; ++c) neutral_[static_cast<std::size_t>(v) * 3 + static_cast<std::size_t>(c)] = float(neutral.V(v, c));
+    for (int c = 0; c < 3; ++c)
+      neutral_[static_cast<std::size_t>(v) * 3 + static_cast<std::size_t>(c)] = float(neutral.V(v, c));
 
   for (const Rule& r : rules.rules) {
     Compiled c;
@@ -122,8 +126,8 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
         // Fuse with the previous pass when it turns the same vertices the same way.
         if (!passes_.empty()) {
           Compiled& p = passes_.back();
-          if (p.pass == Pass::rotate_shared && p.stage == c.stage && p.rules < 3 && p.vertices == c.vertices &&
-              (p.pivot - c.pivot).norm() < 1e-6f && p.scale == c.scale) {
+          if (p.pass == Pass::rotate_shared && p.stage == c.stage && p.rules < 3 &&
+              p.vertices == c.vertices && (p.pivot - c.pivot).norm() < 1e-6f && p.scale == c.scale) {
             const int k = p.rules++;
             p.fap[k] = c.fap[0];
             p.borders[k] = std::move(c.borders[0]);
@@ -186,7 +190,8 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           const Eigen::Matrix3f R = Eigen::AngleAxisf(angle, a).toRotationMatrix();
           float* q = o + static_cast<std::size_t>(vs[i]) * 3;
           if (c.stage == RuleStage::local) {
-            const Eigen::Vector3f r = Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
+            const Eigen::Vector3f r =
+                Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
             Eigen::Map<Eigen::Vector3f>(q) += R * r - r;
           } else {
             Eigen::Map<Eigen::Vector3f> m(q);
@@ -206,7 +211,8 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           double off = 0;
           locate(c.borders[r], F, base, off);
           const int k = std::min(base, static_cast<int>(c.borders[r].size()) - 2);
-          const float angle = c.at_border[r][static_cast<std::size_t>(base)] + float(off) * c.slope[r][static_cast<std::size_t>(k)];
+          const float angle = c.at_border[r][static_cast<std::size_t>(base)] +
+                              float(off) * c.slope[r][static_cast<std::size_t>(k)];
           q = turn(c.axis[r], angle) * q;
           any = true;
         }
@@ -228,7 +234,8 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           }
           float* pq = o + static_cast<std::size_t>(vs[i]) * 3;
           if (c.stage == RuleStage::local) {
-            const Eigen::Vector3f r = Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
+            const Eigen::Vector3f r =
+                Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
             Eigen::Map<Eigen::Vector3f>(pq) += R * r - r;
           } else {
             Eigen::Map<Eigen::Vector3f> m(pq);

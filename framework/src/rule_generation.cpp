@@ -1,8 +1,8 @@
 #include "fae/rule_generation.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "fae/mesh_topology.hpp"
 #include "fae/movement.hpp"
@@ -23,7 +23,8 @@ bool is_rigid_body(const FaceModel& model, const std::vector<int>& domain) {
 
 Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, std::size_t vertex_count) {
   auto bad = [&](const std::string& what) {
-    return make_error(ErrorCode::internal, fmt::format("FAP {}: movement {} made a bad rule: {}", fap, movement, what));
+    return make_error(ErrorCode::internal,
+                      fmt::format("FAP {}: movement {} made a bad rule: {}", fap, movement, what));
   };
   if (r.borders.size() < 2) return bad("fewer than two borders");
   if (!std::is_sorted(r.borders.begin(), r.borders.end()) ||
@@ -35,7 +36,8 @@ Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, s
   for (float t : r.table)
     if (!std::isfinite(t)) return bad("a table entry is not finite");
   for (int v : r.vertices)
-    if (v < 0 || static_cast<std::size_t>(v) >= vertex_count) return bad(fmt::format("vertex {} out of range", v));
+    if (v < 0 || static_cast<std::size_t>(v) >= vertex_count)
+      return bad(fmt::format("vertex {} out of range", v));
   if (r.kind == RuleKind::rotation && !(r.axis.allFinite() && r.axis.norm() > 0.5f && r.pivot.allFinite()))
     return bad("rotation axis or pivot not valid");
   return {};
@@ -51,9 +53,11 @@ Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::strin
     const Params& p = model.fap[static_cast<std::size_t>(fap)].params;
     if (p.count("pivot_x") && p.count("pivot_y") && p.count("pivot_z"))
       return {p.at("pivot_x"), p.at("pivot_y"), p.at("pivot_z")};
-    if (const RigidPart* t = model.rigid_part("teeth_lower")) return t->pivot;
+    // The jaw turns near the ear lobes (the temporomandibular joint): between 10.7 and 10.8
+    // when the model has them, else about the lower teeth's pivot.
     auto a = model.feature_point({10, 7}), b = model.feature_point({10, 8});
     if (a && b) return 0.5 * (*a + *b);
+    if (const RigidPart* t = model.rigid_part("teeth_lower")) return t->pivot;
     return fp;
   }
   if (movement == "tongue_roll") {
@@ -105,13 +109,14 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     const FapInfo& info = fap_info(n);
     const int fp_vertex = model.vertex_of(info.feature_point);
     if (fp_vertex < 0)
-      return make_error(ErrorCode::invalid_model, fmt::format("FAP {} {}: feature point {} is missing", n, info.name,
-                                                              info.feature_point.str()));
+      return make_error(ErrorCode::invalid_model, fmt::format("FAP {} {}: feature point {} is missing", n,
+                                                              info.name, info.feature_point.str()));
     std::string movement_id = s.movement;
     if (auto it = options.movement.find(n); it != options.movement.end()) movement_id = it->second;
     if (movement_id.empty() && fap_rule(n)) movement_id = fap_rule(n)->movement;
-    const std::string weighting_id =
-        !options.weighting.empty() ? options.weighting : !s.weighting.empty() ? s.weighting : kDefaultWeighting;
+    const std::string weighting_id = !options.weighting.empty() ? options.weighting
+                                     : !s.weighting.empty()     ? s.weighting
+                                                                : kDefaultWeighting;
 
     // Weights: the weighting plugin's, 1 for a rigid body, the neck fall-off for the head.
     std::vector<float> weights(s.domain.size(), 1.0f);
@@ -156,13 +161,15 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
                            weights,
                            s.params};
     auto rule = m->generate(in);
-    if (!rule) return rule.error().with_context(fmt::format("FAP {} {}: movement {}", n, info.name, movement_id));
+    if (!rule)
+      return rule.error().with_context(fmt::format("FAP {} {}: movement {}", n, info.name, movement_id));
     rule->fap = n;
     if (auto ok = check_rule(*rule, n, movement_id, set.vertex_count); !ok) return ok.error();
     rules.push_back(std::move(*rule));
     ++set.count[static_cast<std::size_t>(n)];
   }
-  std::stable_sort(rules.begin(), rules.end(), [](const Rule& a, const Rule& b) { return a.stage < b.stage; });
+  std::stable_sort(rules.begin(), rules.end(),
+                   [](const Rule& a, const Rule& b) { return a.stage < b.stage; });
   set.rules = std::move(rules);
   (void)diagnostics;
   return set;

@@ -36,7 +36,7 @@ class Animator {
   struct Compiled {
     Pass pass;
     RuleStage stage;
-    int fap[3] = {0, 0, 0};   // rotate_shared: up to three fused rules, applied in this order
+    int fap[3] = {0, 0, 0};  // rotate_shared: up to three fused rules, applied in this order
     int rules = 1;
     std::vector<float> borders[3];
     std::vector<std::int32_t> vertices;

@@ -23,7 +23,7 @@ struct RuleOptions {
 inline constexpr const char* kDefaultWeighting = "fae_bounds";
 
 struct RuleSet {
-  std::vector<Rule> rules;            // in stage order (rigid parts, local, head), by FAP within
+  std::vector<Rule> rules;                 // in stage order (rigid parts, local, head), by FAP within
   std::array<int, kFapCount + 1> count{};  // rules per FAP
   Fapu fapu;
   std::size_t vertex_count = 0;
@@ -35,8 +35,8 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
                                  Diagnostics& diagnostics);
 
 // Where a movement turns: the eyeball's centre for eye movements, 7.1 for the head, the jaw
-// pivot for FAP 3 (its params pivot_x/y/z, else the lower teeth's pivot, else between the
-// ear lobes 10.7 and 10.8), the tongue's axis for its roll; else the feature point.
+// pivot for FAP 3 (its params pivot_x/y/z, else between the ear lobes 10.7 and 10.8, else
+// the lower teeth's pivot), the tongue's axis for its roll; else the feature point.
 Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::string& movement);
 
 // Weights of the head rotations: 1 from the bottom of the chin (2.1) up, falling smoothly to
