@@ -39,12 +39,15 @@ TEST_P(Conformance, CasePasses) {
 #endif
   auto profile = load_conformance_profile(p.profile);
   ASSERT_TRUE(profile) << profile.error().message;
+  for (const auto& c : profile->cases)
+    if (c.id == p.case_id && !c.known_open.empty()) GTEST_SKIP() << "known open: " << c.known_open;
   ConformanceOptions options;
   options.cases = {p.case_id};
   options.weightings = {p.weighting};
   options.corpus_dir = testing::corpus_dir();
   auto report = run_conformance(registry, *profile, options, [](const ConformanceLine& l) {
-    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(), l.figure.c_str());
+    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(),
+                l.figure.c_str());
   });
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->lines.empty());

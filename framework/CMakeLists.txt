@@ -66,7 +66,9 @@ add_library(fae_framework SHARED
   src/quad_head.cpp
   src/registry.cpp
   src/rule.cpp
+  src/lip_contact.cpp
   src/rule_generation.cpp
+  src/sound_range.cpp
   src/semantics.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

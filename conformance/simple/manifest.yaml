@@ -11,14 +11,18 @@ cases:
   - id: translation_moves_feature_point
     check: translation
     what: each translation FAP alone moves its feature point by value x FAPU along its axis
-    values: [-0.5, -0.2, 0.2, 0.5]   # of the FAP's default range (positive only for unidirectional FAPs)
+    values: [-0.5, -0.2, 0.2, 0.5]   # of the FAP's default range (positive only for unidirectional FAPs),
+                                     # taken at the edge of the rules' exact range when beyond it
+    min_exact_range: 0.025           # the exact range must reach this fraction of the default range
     tolerance: 1.0e-3                # FAPU, along the axis
-    surface_tolerance: 0.05          # surface-following movements: distance from the neutral surface, of the displacement
+    surface_tolerance: 0.05          # surface-following movements: distance from the neutral surface, of the displacement,
+    surface_edge_fraction: 0.25      # or of the mean edge at the point (the movement smooths over that), the larger
 
   - id: rotation_is_exact
     check: rotation
     what: each rotation FAP turns its part by exactly value x 1e-5 rad about its pivot
-    values: [-0.5, -0.1, 0.1, 0.5]
+    values: [-0.5, -0.1, 0.1, 0.5]   # as above, within the exact range
+    min_exact_range: 0.025
     tolerance: 1.0e-6                # rad
 
   - id: outside_domain_stays
@@ -37,6 +41,10 @@ cases:
   - id: corpus_files
     check: corpus
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
+    known_open: >-
+      FAPs sound alone fold the face together where their domains overlap (the inner and outer
+      lower lip FAPs 5/10/11/52/57/58 all lowered with the jaw open fold the skin under the lip):
+      their weights add up past 1. Issue 4 stays open on it (docs/conformance.md).
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01

@@ -79,6 +79,18 @@ bool separable(const Rule& r, std::vector<float>& profile, std::vector<float>& s
   return true;
 }
 
+// A separable rotation rule with its scales brought to [-1, 1] (the profile takes the factor).
+bool shared_scale(const Rule& r, std::vector<float>& profile, std::vector<float>& scale) {
+  float smax = 0;
+  for (float s : r.table) smax = std::max(smax, std::abs(s));
+  if (!(smax > 0)) return false;
+  scale = r.table;
+  for (float& s : scale) s /= smax;
+  profile = r.profile;
+  for (float& v : profile) v *= smax;
+  return true;
+}
+
 Eigen::Quaternionf turn(const Eigen::Vector3f& axis, float angle) {
   return Eigen::Quaternionf(Eigen::AngleAxisf(angle, axis));
 }
@@ -112,13 +124,18 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
     c.vertices = r.vertices;
     c.axis[0] = r.axis.normalized();
     c.pivot = r.pivot;
-    if (r.kind == RuleKind::displacement) {
+    if (r.kind == RuleKind::displacement && r.separable()) {
+      c.pass = Pass::displace_shared;
+      c.slope[0] = r.profile;
+      c.at_border[0] = effect_at_borders(r.borders, r.profile, 1, 1);
+      c.scale = r.table;
+    } else if (r.kind == RuleKind::displacement) {
       c.pass = Pass::displace;
       c.slope[0] = interval_major(r);
       c.at_border[0] = effect_at_borders(r.borders, c.slope[0], r.vertices.size(), 3);
     } else {
       std::vector<float> profile, scale;
-      if (separable(r, profile, scale)) {
+      if (r.separable() ? shared_scale(r, profile, scale) : separable(r, profile, scale)) {
         c.pass = Pass::rotate_shared;
         c.slope[0] = profile;
         c.at_border[0] = effect_at_borders(r.borders, profile, 1, 1);
@@ -145,13 +162,23 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
     }
     passes_.push_back(std::move(c));
   }
+  first_head_pass_ = passes_.size();
+  for (std::size_t i = 0; i < passes_.size(); ++i)
+    if (passes_[i].stage == RuleStage::head) {
+      first_head_pass_ = i;
+      break;
+    }
+  if (rules.lip_contact.knots.size() <= LipContact::kMaxKnots) lip_contact_ = rules.lip_contact;
 }
 
 void Animator::animate(const FapValues& values, std::span<float> out) const noexcept {
   std::copy(neutral_.begin(), neutral_.end(), out.begin());
   float* o = out.data();
   const float* p0 = neutral_.data();
-  for (const Compiled& c : passes_) {
+  for (std::size_t pass = 0; pass <= passes_.size(); ++pass) {
+    if (pass == first_head_pass_) lip_contact_.apply(out, neutral_);
+    if (pass == passes_.size()) break;
+    const Compiled& c = passes_[pass];
     const std::size_t n = c.vertices.size();
     const std::int32_t* vs = c.vertices.data();
     switch (c.pass) {
@@ -170,6 +197,25 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           q[0] += at[3 * i] + t * sl[3 * i];
           q[1] += at[3 * i + 1] + t * sl[3 * i + 1];
           q[2] += at[3 * i + 2] + t * sl[3 * i + 2];
+        }
+        break;
+      }
+      case Pass::displace_shared: {
+        const double F = values[static_cast<std::size_t>(c.fap[0])];
+        if (F == 0) break;
+        int base = 0;
+        double off = 0;
+        locate(c.borders[0], F, base, off);
+        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+        const float f = c.at_border[0][static_cast<std::size_t>(base)] +
+                        float(off) * c.slope[0][static_cast<std::size_t>(k)];
+        if (f == 0) break;
+        const float* sc = c.scale.data();
+        for (std::size_t i = 0; i < n; ++i) {
+          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+          q[0] += f * sc[3 * i];
+          q[1] += f * sc[3 * i + 1];
+          q[2] += f * sc[3 * i + 2];
         }
         break;
       }
@@ -218,7 +264,11 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
         }
         if (!any) break;
         const Eigen::Matrix3f full = q.toRotationMatrix();
-        const Eigen::Quaternionf back = q.conjugate();
+        // A vertex of scale s turns by s times the whole turn, about its axis (slerp from rest).
+        const float sin_half = q.vec().norm();
+        const float theta = 2 * std::atan2(sin_half, q.w());
+        const Eigen::Vector3f u =
+            sin_half > 0 ? Eigen::Vector3f(q.vec() / sin_half) : Eigen::Vector3f::UnitX();
         for (std::size_t i = 0; i < n; ++i) {
           const float s = c.scale[i];
           if (s == 0) continue;
@@ -226,11 +276,8 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           if (s == 1.0f) {
             R = full;
           } else {
-            const Eigen::Quaternionf& target = s > 0 ? q : back;
-            const float w = std::abs(s);
-            Eigen::Quaternionf qi(1 - w + w * target.w(), w * target.x(), w * target.y(), w * target.z());
-            qi.normalize();
-            R = qi.toRotationMatrix();
+            const float h = 0.5f * s * theta, sh = std::sin(h);
+            R = Eigen::Quaternionf(std::cos(h), sh * u.x(), sh * u.y(), sh * u.z()).toRotationMatrix();
           }
           float* pq = o + static_cast<std::size_t>(vs[i]) * 3;
           if (c.stage == RuleStage::local) {
@@ -252,7 +299,21 @@ MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const Fap
   MatrixX3d V = neutral.V;
   MatrixX3d local = MatrixX3d::Zero(V.rows(), 3);
   for (RuleStage stage : {RuleStage::rigid_parts, RuleStage::local, RuleStage::head}) {
-    if (stage == RuleStage::head) V += local;
+    if (stage == RuleStage::head) {
+      V += local;
+      if (!rules.lip_contact.empty()) {
+        std::vector<float> p(static_cast<std::size_t>(V.size())), p0(p.size());
+        for (Eigen::Index v = 0; v < V.rows(); ++v)
+          for (int k = 0; k < 3; ++k) {
+            p[static_cast<std::size_t>(v * 3 + k)] = static_cast<float>(V(v, k));
+            p0[static_cast<std::size_t>(v * 3 + k)] = static_cast<float>(neutral.V(v, k));
+          }
+        rules.lip_contact.apply(p, p0);
+        for (Eigen::Index v = 0; v < V.rows(); ++v)  // only what the contact moved
+          if (const float y = p[static_cast<std::size_t>(v * 3 + 1)]; y != static_cast<float>(V(v, 1)))
+            V(v, 1) = y;
+      }
+    }
     for (const Rule& r : rules.rules) {
       if (r.stage != stage) continue;
       const double F = values[static_cast<std::size_t>(r.fap)];

@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fae/mesh_topology.hpp"
 #include "fae/movement.hpp"
 #include "fae/semantics.hpp"
+#include "fae/sound_range.hpp"
 #include "fae/weighting.hpp"
 
 namespace fae {
@@ -21,6 +23,52 @@ bool is_rigid_body(const FaceModel& model, const std::vector<int>& domain) {
   return false;
 }
 
+// The jaw carries the lower lip: between the mouth corners (2.4, 2.5) the domain's vertices
+// at or below the inner lower lip (2.3) turn with the jaw in full over the middle half of the
+// mouth, falling smoothly to the weighting's own weight at the corners.
+void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std::vector<float>& weights) {
+  const auto l = model.feature_point({2, 4}), r = model.feature_point({2, 5}),
+             lip = model.feature_point({2, 3});
+  if (!l || !r || !lip) return;
+  const double x0 = 0.5 * (l->x() + r->x()), half = 0.5 * std::abs(l->x() - r->x());
+  if (!(half > 0)) return;
+  const double top = lip->y() + 0.05 * half;
+  for (std::size_t i = 0; i < domain.size(); ++i) {
+    const auto p = model.mesh.V.row(domain[i]);
+    if (p.y() > top) continue;
+    const double t = std::clamp((half - std::abs(p.x() - x0)) / (0.5 * half), 0.0, 1.0);
+    weights[i] = std::max(weights[i], static_cast<float>(t * t * (3 - 2 * t)));
+  }
+}
+
+// Appends to domain/weights the lid vertices (domains of the eye's lid FAPs, not already in
+// the domain) an eyeball thrust carries, weighted by their distance from the ball's centre.
+void add_lid_followers(const FaceModel& model, int fap, const std::vector<int>& ball,
+                       std::vector<int>& domain, std::vector<float>& weights) {
+  const RigidPart* body = nullptr;
+  for (const RigidPart& b : model.rigid_parts)
+    if (b.vertices == ball) body = &b;
+  if (!body) return;
+  std::vector<double> r;
+  for (int v : ball) r.push_back((model.mesh.V.row(v).transpose() - body->pivot).norm());
+  std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
+  const double radius = r[r.size() / 2];
+  if (!(radius > 0)) return;
+  std::vector<int> lids;
+  for (int lid : eyeball_thrust_lids(fap))
+    for (int v : model.fap[static_cast<std::size_t>(lid)].domain) lids.push_back(v);
+  std::sort(lids.begin(), lids.end());
+  lids.erase(std::unique(lids.begin(), lids.end()), lids.end());
+  for (int v : lids) {
+    if (std::find(domain.begin(), domain.end(), v) != domain.end()) continue;
+    const double d = (model.mesh.V.row(v).transpose() - body->pivot).norm() / radius;
+    const double t = std::clamp((3.0 - d) / 2.0, 0.0, 1.0);
+    if (t <= 0) continue;
+    domain.push_back(v);
+    weights.push_back(static_cast<float>(t * t * (3 - 2 * t)));
+  }
+}
+
 Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, std::size_t vertex_count) {
   auto bad = [&](const std::string& what) {
     return make_error(ErrorCode::internal,
@@ -31,10 +79,16 @@ Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, s
       std::adjacent_find(r.borders.begin(), r.borders.end()) != r.borders.end())
     return bad("borders do not increase");
   if (std::find(r.borders.begin(), r.borders.end(), 0.0f) == r.borders.end()) return bad("0 is not a border");
-  if (r.table.size() != r.vertices.size() * static_cast<std::size_t>(r.intervals() * r.entry_size()))
-    return bad("table size does not match vertices x intervals");
+  if (r.separable() && r.profile.size() != static_cast<std::size_t>(r.intervals()))
+    return bad("the profile does not have one entry per interval");
+  if (r.table.size() != r.vertices.size() * r.vertex_stride())
+    return bad(r.separable() ? "table size does not match vertices"
+                             : "table size does not match vertices x intervals");
   for (float t : r.table)
     if (!std::isfinite(t)) return bad("a table entry is not finite");
+  for (float t : r.profile)
+    if (!std::isfinite(t)) return bad("a profile entry is not finite");
+  if (!(r.low <= 0 && r.high >= 0)) return bad("the exact range does not hold 0");
   for (int v : r.vertices)
     if (v < 0 || static_cast<std::size_t>(v) >= vertex_count)
       return bad(fmt::format("vertex {} out of range", v));
@@ -99,6 +153,8 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   set.fapu = *fapu;
   set.vertex_count = static_cast<std::size_t>(model.mesh.V.rows());
   const VertexAdjacency adjacency = vertex_adjacency(model.mesh);
+  std::unique_ptr<SoundMesh> sound_mesh;
+  if (options.hold_unsound) sound_mesh = std::make_unique<SoundMesh>(model.mesh);
   std::map<std::string, std::unique_ptr<Movement>> movements;
   std::map<std::string, std::unique_ptr<Weighting>> weightings;
   std::vector<Rule> rules;
@@ -133,6 +189,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       if (auto r = w->compute(in, weights); !r)
         return r.error().with_context(fmt::format("FAP {} {}: weighting {}", n, info.name, weighting_id));
     }
+    if (n == 3) carry_lower_lip(model, s.domain, weights);
     // Bodies the FAP carries move with it in full.
     std::vector<int> domain = s.domain;
     for (const std::string& carried : s.carries) {
@@ -144,6 +201,11 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
           weights.push_back(1.0f);
         }
     }
+
+    // An eyeball thrust carries its lids: a lid vertex moves with the ball in full where it
+    // lies on it and less further out, to nothing at 3 radii from its centre.
+    if (is_eyeball_thrust(n) && is_rigid_body(model, s.domain))
+      add_lid_followers(model, n, s.domain, domain, weights);
 
     auto& m = movements[movement_id];
     if (!m) {
@@ -165,12 +227,24 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       return rule.error().with_context(fmt::format("FAP {} {}: movement {}", n, info.name, movement_id));
     rule->fap = n;
     if (auto ok = check_rule(*rule, n, movement_id, set.vertex_count); !ok) return ok.error();
+    if (sound_mesh) {
+      SoundRangeOptions so;
+      so.range = info.default_range_fapu();
+      so.max_strain = options.max_strain;
+      const auto sound = sound_range(*rule, *sound_mesh, so);
+      hold_outside(*rule,
+                   sound[0] > -so.range ? std::max(rule->low, static_cast<float>(sound[0])) : rule->low,
+                   sound[1] < so.range ? std::min(rule->high, static_cast<float>(sound[1])) : rule->high);
+    } else {
+      hold_outside(*rule, rule->low, rule->high);
+    }
     rules.push_back(std::move(*rule));
     ++set.count[static_cast<std::size_t>(n)];
   }
   std::stable_sort(rules.begin(), rules.end(),
                    [](const Rule& a, const Rule& b) { return a.stage < b.stage; });
   set.rules = std::move(rules);
+  if (options.lip_contact) set.lip_contact = make_lip_contact(model);
   (void)diagnostics;
   return set;
 }

@@ -45,6 +45,14 @@ add_executable(mesh_test
 target_link_libraries(mesh_test PRIVATE fae::framework fae::testing GTest::gtest_main)
 gtest_discover_tests(mesh_test DISCOVERY_TIMEOUT 60)
 
+# The animator, sound ranges and lip contact on the built-in head.
+add_executable(animation_test animation_test.cpp)
+target_link_libraries(animation_test PRIVATE fae::framework fae::builtins fae::testing GTest::gtest_main)
+gtest_discover_tests(animation_test DISCOVERY_TIMEOUT 60)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  target_compile_definitions(animation_test PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()
+
 # The built-in head, its semantics, model files and checks.
 add_executable(model_test head_test.cpp model_io_test.cpp)
 target_link_libraries(model_test PRIVATE fae::framework fae::testing GTest::gtest_main)

@@ -215,6 +215,19 @@ inline void tabulate(Rule& rule, const std::vector<double>& borders, std::size_t
   }
 }
 
+// A separable rule (fae/rule.hpp): value_at(F) is the one law every vertex follows (an angle,
+// or a length), scale the entry_size floats per vertex that multiply it (a weight, or a
+// direction times a weight). The profile holds the law's slope between consecutive borders.
+inline void tabulate_separable(Rule& rule, const std::vector<double>& borders, std::vector<float> scale,
+                               const std::function<double(double)>& value_at) {
+  rule.borders.assign(borders.begin(), borders.end());
+  rule.profile.resize(borders.size() - 1);
+  for (std::size_t k = 0; k + 1 < borders.size(); ++k)
+    rule.profile[k] =
+        static_cast<float>((value_at(borders[k + 1]) - value_at(borders[k])) / (borders[k + 1] - borders[k]));
+  rule.table = std::move(scale);
+}
+
 // The same entry in every interval: a linear movement. Borders -range, 0, range (the outer
 // intervals extend to infinity, so one interval a side covers every value).
 inline void linear_table(Rule& rule, double range, std::size_t vertices,
@@ -241,14 +254,25 @@ inline Expected<Rule> finished(std::string_view id, const MovementInput& in, Rul
       return error(id, in, ErrorCode::internal,
                    fmt::format("border {} ({}) is not below border {} ({})", k, rule.borders[k], k + 1,
                                rule.borders[k + 1]));
-  const std::size_t per_vertex = static_cast<std::size_t>(rule.intervals() * rule.entry_size());
+  if (rule.separable() && rule.profile.size() != static_cast<std::size_t>(rule.intervals()))
+    return error(id, in, ErrorCode::internal, "the rule's profile does not have one entry per interval");
+  const std::size_t per_vertex = rule.vertex_stride();
   if (rule.table.size() != rule.vertices.size() * per_vertex)
     return error(id, in, ErrorCode::internal, "the rule's table does not match its vertices and borders");
   for (std::size_t j = 0; j < rule.table.size(); ++j)
     if (!std::isfinite(rule.table[j]))
       return error(id, in, ErrorCode::numerical,
-                   fmt::format("the entry of vertex {} in interval {} is not finite",
-                               rule.vertices[j / per_vertex], (j % per_vertex) / rule.entry_size()));
+                   rule.separable()
+                       ? fmt::format("the scale of vertex {} is not finite", rule.vertices[j / per_vertex])
+                       : fmt::format("the entry of vertex {} in interval {} is not finite",
+                                     rule.vertices[j / per_vertex], (j % per_vertex) / rule.entry_size()));
+  for (std::size_t k = 0; k < rule.profile.size(); ++k)
+    if (!std::isfinite(rule.profile[k]))
+      return error(id, in, ErrorCode::numerical,
+                   fmt::format("the profile's entry in interval {} is not finite", k));
+  if (!(rule.low <= 0 && rule.high >= 0))
+    return error(id, in, ErrorCode::internal,
+                 fmt::format("the rule's exact range [{}, {}] does not hold 0", rule.low, rule.high));
   if (!rule.axis.allFinite() || !rule.pivot.allFinite())
     return error(id, in, ErrorCode::numerical, "the rule's axis or pivot is not finite");
   return rule;

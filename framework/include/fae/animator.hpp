@@ -7,8 +7,8 @@
 // Order: the rigid-parts stage turns the neutral positions (eyeballs, jaw with what it
 // carries); the local stage adds each rule's displacement from the neutral position; the head
 // stage turns everything. A vertex a rotation moves with weight w between 0 and 1 turns by
-// the normalised linear interpolation between no turn and the full one (within 0.1% of w times
-// the angle for turns up to 90 degrees).
+// w times the full turn, about the same axis. Lip contact (fae/lip_contact.hpp) runs between
+// the local and the head stage.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -32,7 +32,7 @@ class Animator {
   void animate(const FapValues& values, std::span<float> out) const noexcept;
 
  private:
-  enum class Pass : std::uint8_t { displace, rotate_each, rotate_shared };
+  enum class Pass : std::uint8_t { displace, displace_shared, rotate_each, rotate_shared };
   struct Compiled {
     Pass pass;
     RuleStage stage;
@@ -53,6 +53,8 @@ class Animator {
 
   std::vector<float> neutral_;
   std::vector<Compiled> passes_;
+  std::size_t first_head_pass_ = 0;  // where the head stage starts in passes_
+  LipContact lip_contact_;
 };
 
 // The same result computed the plain way (double precision, rule by rule, exact angles): the

@@ -15,10 +15,13 @@
 namespace fae {
 
 struct ConformanceCase {
-  std::string id;     // "translation_moves_feature_point"
-  std::string check;  // which check runs it
-  std::string what;   // one line for people
+  std::string id;                                      // "translation_moves_feature_point"
+  std::string check;                                   // which check runs it
+  std::string what;                                    // one line for people
   std::map<std::string, std::vector<double>> numbers;  // the case's figures (values, tolerance, ...)
+  // Non-empty: a known, open failure of the engine (why, and where it is tracked). `fae
+  // conformance` still runs and reports the case; the ctest suite skips it, saying why.
+  std::string known_open;
   double number(const std::string& key, double fallback) const;
 };
 
@@ -61,6 +64,7 @@ using ConformanceSink = std::function<void(const ConformanceLine&)>;
 // measured. Errors: an unknown profile or case, a missing plugin kind the profile requires, a
 // model that does not load.
 Expected<ConformanceReport> run_conformance(const Registry& registry, const ConformanceProfile& profile,
-                                            const ConformanceOptions& options, const ConformanceSink& sink = {});
+                                            const ConformanceOptions& options,
+                                            const ConformanceSink& sink = {});
 
 }  // namespace fae

@@ -16,7 +16,9 @@ namespace fae {
 //      kinds fap_source, movement, weighting, rbf_kernel, fit.
 //   2  rbf_kernel: family() and definiteness_sign() added (the sign convention of
 //      conditionally positive definite kernels, and "no guarantee" for kernels that are not).
-#define FAE_PLUGIN_ABI 2
+//   3  movement: Rule gains the separable form (profile x per-vertex scale) and its exact range
+//      (low, high), beyond which it holds its effect.
+#define FAE_PLUGIN_ABI 3
 inline constexpr std::uint32_t kPluginAbi = FAE_PLUGIN_ABI;
 
 enum class PluginKind : std::uint32_t {

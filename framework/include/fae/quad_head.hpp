@@ -1,8 +1,9 @@
 #pragma once
 // A second head, from a generator independent of FAE's built-in head (fae/head.hpp): coarse,
 // made mostly of quads, with its own topology and vertex order, standing in for a mesh from
-// another tool (the conformance suites run on it too; model spec "quad"). quad_head.cpp describes what it builds. Units are millimetres; positions are
-// in the standard frame (y up, z toward the viewer, x toward the face's own left) until written.
+// another tool (the conformance suites run on it too; model spec "quad"). quad_head.cpp describes what it
+// builds. Units are millimetres; positions are in the standard frame (y up, z toward the viewer, x toward the
+// face's own left) until written.
 #include <Eigen/Core>
 #include <array>
 #include <string>

@@ -7,10 +7,18 @@
 // outer borders extend the outer intervals.
 //   displacement: entry = xyz model units per FAP unit (3 floats);
 //   rotation:     entry = radians per FAP unit about axis through pivot (1 float).
+// A separable rule stores one profile for all vertices and a scale per vertex instead: the
+// entry of vertex i in interval k is scale_i x profile_k (a jaw whose every vertex turns by its
+// weight times one angle law needs #intervals + #vertices floats, not their product).
+// Between `low` and `high` the movement does exactly what the FAP specifies; beyond them the
+// rule holds its effect (zero entries in the outer intervals): where the movement's own law
+// ends (the jaw's chin at the bottom of its circle) or where the face would fold
+// (fae/rule_generation.hpp).
 // Rules run by stage: rigid parts (eyeballs, jaw, tongue), then local skin deformation
 // (added to the result), then the head.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace fae {
@@ -24,12 +32,29 @@ struct Rule {
   RuleStage stage = RuleStage::local;
   std::vector<float> borders;          // FAP values, increasing, containing 0; >= 2 entries
   std::vector<std::int32_t> vertices;  // the domain
-  std::vector<float> table;            // vertex-major: vertices.size() x intervals x (3 or 1)
-  Eigen::Vector3f axis{1, 0, 0};       // rotation: unit axis
-  Eigen::Vector3f pivot{0, 0, 0};      // rotation: a point on the axis
+  // Vertex-major. Not separable: vertices.size() x intervals x entry_size() (the entries).
+  // Separable: vertices.size() x entry_size() (each vertex's scale).
+  std::vector<float> table;
+  std::vector<float> profile;                           // separable: intervals() floats; empty otherwise
+  Eigen::Vector3f axis{1, 0, 0};                        // rotation: unit axis
+  Eigen::Vector3f pivot{0, 0, 0};                       // rotation: a point on the axis
+  float low = -std::numeric_limits<float>::infinity();  // exact range (see above); low <= 0 <= high
+  float high = std::numeric_limits<float>::infinity();
 
   int intervals() const { return static_cast<int>(borders.size()) - 1; }
   int entry_size() const { return kind == RuleKind::displacement ? 3 : 1; }
+  bool separable() const { return !profile.empty(); }
+  // Floats of `table` per vertex.
+  std::size_t vertex_stride() const {
+    return static_cast<std::size_t>(separable() ? entry_size() : intervals() * entry_size());
+  }
+  // Component c of vertex i's entry in interval k.
+  float entry(std::size_t i, int k, int c) const {
+    const std::size_t e = static_cast<std::size_t>(entry_size());
+    return separable() ? table[i * e + static_cast<std::size_t>(c)] * profile[static_cast<std::size_t>(k)]
+                       : table[(i * static_cast<std::size_t>(intervals()) + static_cast<std::size_t>(k)) * e +
+                               static_cast<std::size_t>(c)];
+  }
 };
 
 }  // namespace fae
@@ -49,5 +74,11 @@ void interval_coverage(const Rule& rule, double value, std::span<double> coverag
 // added, rotations turn each vertex about the axis by its angle. The reference the animator
 // is tested against.
 void apply_rule_reference(const Rule& rule, double value, MatrixX3d& V);
+
+// Makes the rule hold its effect for values below low and above high (low <= 0 <= high): a
+// border is put at each limit (when not one already) and the entries of the intervals past it
+// are zeroed; the exact range narrows to [low, high]. A limit beyond the exact range changes
+// nothing on its side; one at it zeroes what the movement left past it; an infinite one skips.
+void hold_outside(Rule& rule, float low, float high);
 
 }  // namespace fae

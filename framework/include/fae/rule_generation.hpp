@@ -8,6 +8,7 @@
 
 #include "fae/diagnostics.hpp"
 #include "fae/face_model.hpp"
+#include "fae/lip_contact.hpp"
 #include "fae/registry.hpp"
 #include "fae/rule.hpp"
 
@@ -18,6 +19,11 @@ struct RuleOptions {
   // kDefaultWeighting.
   std::string weighting;
   std::map<int, std::string> movement;  // per-FAP movement override
+  // Each rule holds its effect beyond its sound range (fae/sound_range.hpp), found over the
+  // FAP's default range; off, rules go wherever their movement takes them.
+  bool hold_unsound = true;
+  double max_strain = 3;    // the sound range's bound on |edge length / neutral length - 1|
+  bool lip_contact = true;  // the lips meet but do not cross (fae/lip_contact.hpp)
 };
 
 inline constexpr const char* kDefaultWeighting = "fae_bounds";
@@ -27,6 +33,7 @@ struct RuleSet {
   std::array<int, kFapCount + 1> count{};  // rules per FAP
   Fapu fapu;
   std::size_t vertex_count = 0;
+  LipContact lip_contact;  // applied after the local stage; empty when off
 };
 
 // Generates the rules of every FAP the model defines. FAPs that cannot be generated (a missing
@@ -38,6 +45,13 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
 // pivot for FAP 3 (its params pivot_x/y/z, else between the ear lobes 10.7 and 10.8, else
 // the lower teeth's pivot), the tongue's axis for its roll; else the feature point.
 Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::string& movement);
+
+// FAPs 27/28 (thrust_l/r_eyeball) and the lid FAPs whose domains such a thrust carries
+// (19, 21 for the left eye; 20, 22 for the right).
+inline bool is_eyeball_thrust(int fap) { return fap == 27 || fap == 28; }
+inline std::array<int, 2> eyeball_thrust_lids(int fap) {
+  return fap == 27 ? std::array<int, 2>{19, 21} : std::array<int, 2>{20, 22};
+}
 
 // Weights of the head rotations: 1 from the bottom of the chin (2.1) up, falling smoothly to
 // 0 at the lowest vertex of the domain (the neck's cut).

@@ -9,6 +9,7 @@
 #include "fae/conformance.hpp"
 #include "fae/face_model.hpp"
 #include "fae/rule_generation.hpp"
+#include "fae/sound_range.hpp"
 
 namespace fae::conformance {
 
@@ -18,24 +19,41 @@ struct Subject {
   FaceModel model;
   RuleSet rules;
   std::unique_ptr<Animator> animator;
+  std::unique_ptr<Animator> rules_alone;  // without lip contact: what each rule itself does
   Fapu fapu;
-  std::vector<float> neutral;                          // 3 floats a vertex
-  std::vector<std::array<int, 2>> edges;
-  std::vector<double> edge_length;                     // neutral
-  std::vector<std::vector<int>> face_neighbours;       // faces sharing an edge
-  std::vector<char> neutral_fold;                      // faces already folded at neutral
-  std::array<std::vector<char>, kFapCount + 1> moved;  // per FAP: domain and carried bodies
-  std::vector<int> lid_vertices;                       // domains of the eyelid FAPs
+  std::vector<float> neutral;                                // 3 floats a vertex
+  std::unique_ptr<SoundMesh> sound_mesh;                     // folds and strain, as rule generation sees them
+  std::vector<int> all_faces, all_edges;                     // every face and edge of the mesh
+  std::array<std::vector<char>, kFapCount + 1> moved;        // per FAP: domain and carried bodies
+  std::array<std::array<double, 2>, kFapCount + 1> exact{};  // per FAP: the rules' exact range
+  // An eyeball: its vertices, neutral centre and mean radius; the eyelid vertices with their
+  // neutral distance from that centre (a lid may not get nearer than min(radius, that)).
+  struct Eye {
+    std::vector<int> vertices;
+    Eigen::Vector3d centre;
+    double radius = 0;
+    std::vector<double> lid_distance;  // per lid_vertices entry
+  };
+  std::vector<Eye> eyes;
+  std::vector<int> lid_vertices;  // domains of the eyelid FAPs
+  // Inner lip contour pairs (2.2/2.3, 2.6/2.8, 2.7/2.9): upper and lower vertex, neutral gap.
+  struct LipPair {
+    int upper, lower;
+    double gap;
+  };
+  std::vector<LipPair> lip_pairs;
   std::string label() const { return model_spec + " " + weighting; }
 };
 
 // What the sound-face checks found on one frame.
 struct Soundness {
   bool finite = true;
-  int folds = 0;             // faces folded over their neighbours (and not at neutral)
-  double lid_depth = 0;      // deepest lid vertex inside an eyeball, of its radius
-  double lip_crossing = 0;   // how far an upper inner lip point went below its lower one, of MNS0
-  double strain = 0;         // largest |edge length / neutral length - 1|
+  int folds = 0;            // faces folded over their neighbours (and not at neutral)
+  double lid_depth = 0;     // deepest lid vertex inside an eyeball (nearer its centre than
+                            // min(radius, neutral distance)), of the radius
+  double lip_crossing = 0;  // how far an upper inner lip point went below its lower one (beyond
+                            // any overlap at neutral), of MNS0
+  double strain = 0;        // largest |edge length / neutral length - 1|
 };
 
 class Runner {

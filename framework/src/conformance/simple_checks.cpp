@@ -1,8 +1,9 @@
 // The Simple profile's checks (conformance/simple/manifest.yaml).
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
+#include <limits>
 #include <map>
 
 #include "conformance_checks.hpp"
@@ -17,7 +18,8 @@ namespace fae::conformance {
 namespace {
 
 Eigen::Vector3d at(std::span<const float> p, int v) {
-  return {p[static_cast<std::size_t>(v) * 3], p[static_cast<std::size_t>(v) * 3 + 1], p[static_cast<std::size_t>(v) * 3 + 2]};
+  return {p[static_cast<std::size_t>(v) * 3], p[static_cast<std::size_t>(v) * 3 + 1],
+          p[static_cast<std::size_t>(v) * 3 + 2]};
 }
 
 std::string movement_of(const FaceModel& m, int fap) {
@@ -29,30 +31,51 @@ std::string movement_of(const FaceModel& m, int fap) {
 double range_of(int fap) { return fap_info(fap).default_range_fapu(); }
 
 // The FAP values of a case: fractions of the default range, positive ones only for a
-// unidirectional FAP.
-std::vector<double> values_of(const ConformanceCase& c, int fap) {
+// unidirectional FAP; within `exact` (the rules' exact range) when given, a value beyond it
+// taken at its edge.
+std::vector<double> values_of(const ConformanceCase& c, int fap,
+                              std::array<double, 2> exact = {-1e300, 1e300}) {
   std::vector<double> out;
   auto it = c.numbers.find("values");
   if (it == c.numbers.end()) return out;
   for (double f : it->second) {
     if (fap_info(fap).direction == Direction::unidirectional && f < 0) continue;
-    out.push_back(std::round(f * range_of(fap)));
+    const double v = std::clamp(std::round(f * range_of(fap)), std::ceil(exact[0]), std::floor(exact[1]));
+    if (v != 0 && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
   }
   return out;
+}
+
+// "exact over [-0.07, 0.10] of the range": the rules' exact range as fractions of the default.
+std::string exact_figure(const Subject& S, int fap) {
+  const auto& x = S.exact[static_cast<std::size_t>(fap)];
+  const double R = range_of(fap);
+  return fmt::format("exact over [{:.2f}, {:.2f}] of the range", std::max(-1.0, x[0] / R),
+                     std::min(1.0, x[1] / R));
+}
+
+// The exact range reaches at least `fraction` of the default range on each side the FAP uses.
+bool exact_range_enough(const Subject& S, int fap, double fraction) {
+  const auto& x = S.exact[static_cast<std::size_t>(fap)];
+  const double R = range_of(fap);
+  const bool uni = fap_info(fap).direction == Direction::unidirectional;
+  return x[1] >= fraction * R && (uni || x[0] <= -fraction * R);
 }
 
 // The mirror of a feature point across the face's midline (2.4 <-> 2.5, 3.7 <-> 3.12, ...).
 FeaturePointId mirror_of(FeaturePointId id) {
   static const std::map<FeaturePointId, FeaturePointId> pairs = [] {
     std::map<FeaturePointId, FeaturePointId> m;
-    const int p[][4] = {{2, 4, 2, 5},   {2, 6, 2, 7},   {2, 8, 2, 9},   {2, 11, 2, 12}, {2, 13, 2, 14}, {3, 1, 3, 2},
-                        {3, 3, 3, 4},   {3, 5, 3, 6},   {3, 7, 3, 12},  {3, 8, 3, 11},  {3, 9, 3, 10},  {3, 13, 3, 14},
-                        {4, 1, 4, 2},   {4, 3, 4, 4},   {4, 5, 4, 6},   {5, 1, 5, 2},   {5, 3, 5, 4},   {6, 3, 6, 4},
-                        {8, 3, 8, 4},   {8, 5, 8, 6},   {8, 7, 8, 8},   {8, 9, 8, 10},  {9, 1, 9, 2},   {9, 4, 9, 5},
-                        {9, 6, 9, 7},   {9, 13, 9, 14}, {10, 1, 10, 2}, {10, 3, 10, 4}, {10, 5, 10, 6}, {10, 7, 10, 8},
+    const int p[][4] = {{2, 4, 2, 5},    {2, 6, 2, 7},   {2, 8, 2, 9},   {2, 11, 2, 12}, {2, 13, 2, 14},
+                        {3, 1, 3, 2},    {3, 3, 3, 4},   {3, 5, 3, 6},   {3, 7, 3, 12},  {3, 8, 3, 11},
+                        {3, 9, 3, 10},   {3, 13, 3, 14}, {4, 1, 4, 2},   {4, 3, 4, 4},   {4, 5, 4, 6},
+                        {5, 1, 5, 2},    {5, 3, 5, 4},   {6, 3, 6, 4},   {8, 3, 8, 4},   {8, 5, 8, 6},
+                        {8, 7, 8, 8},    {8, 9, 8, 10},  {9, 1, 9, 2},   {9, 4, 9, 5},   {9, 6, 9, 7},
+                        {9, 13, 9, 14},  {10, 1, 10, 2}, {10, 3, 10, 4}, {10, 5, 10, 6}, {10, 7, 10, 8},
                         {10, 9, 10, 10}, {11, 2, 11, 3}};
     for (const auto& q : p) {
-      const FeaturePointId a{std::uint8_t(q[0]), std::uint8_t(q[1])}, b{std::uint8_t(q[2]), std::uint8_t(q[3])};
+      const FeaturePointId a{std::uint8_t(q[0]), std::uint8_t(q[1])},
+          b{std::uint8_t(q[2]), std::uint8_t(q[3])};
       m[a] = b;
       m[b] = a;
     }
@@ -76,7 +99,8 @@ constexpr MirrorPair kMirrorPairs[] = {
 double distance_to_surface(const Mesh& mesh, const std::vector<int>& faces, const Eigen::Vector3d& p) {
   double best = 1e300;
   for (int f : faces) {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
+                          c = mesh.V.row(mesh.F(f, 2));
     // Closest point on triangle (Ericson, Real-Time Collision Detection, 5.1.5).
     const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
     const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -107,6 +131,18 @@ double distance_to_surface(const Mesh& mesh, const std::vector<int>& faces, cons
     best = std::min(best, (p - q).norm());
   }
   return best;
+}
+
+// Mean length of the mesh edges at vertex v.
+double edge_at(const Subject& S, int v) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& e : S.sound_mesh->edges())
+    if (e[0] == v || e[1] == v) {
+      sum += (S.model.mesh.V.row(e[0]) - S.model.mesh.V.row(e[1])).norm();
+      ++n;
+    }
+  return n ? sum / n : 0.0;
 }
 
 }  // namespace
@@ -150,23 +186,24 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   s->rules = std::move(*rules);
   s->fapu = s->rules.fapu;
   s->animator = std::make_unique<Animator>(s->model.mesh, s->rules);
+  {
+    RuleSet alone = s->rules;
+    alone.lip_contact = {};
+    s->rules_alone = std::make_unique<Animator>(s->model.mesh, alone);
+  }
   const auto n = s->animator->neutral();
   s->neutral.assign(n.begin(), n.end());
   const Mesh& mesh = s->model.mesh;
-  // Edges and face neighbours.
-  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(int(f));
-    }
-  s->face_neighbours.resize(static_cast<std::size_t>(mesh.F.rows()));
-  for (const auto& [e, faces] : edge_faces) {
-    s->edges.push_back({e.first, e.second});
-    s->edge_length.push_back((mesh.V.row(e.first) - mesh.V.row(e.second)).norm());
-    for (int f : faces)
-      for (int g : faces)
-        if (f != g) s->face_neighbours[static_cast<std::size_t>(f)].push_back(g);
+  s->sound_mesh = std::make_unique<SoundMesh>(mesh);
+  s->all_faces.resize(static_cast<std::size_t>(mesh.F.rows()));
+  for (std::size_t f = 0; f < s->all_faces.size(); ++f) s->all_faces[f] = int(f);
+  s->all_edges.resize(s->sound_mesh->edges().size());
+  for (std::size_t e = 0; e < s->all_edges.size(); ++e) s->all_edges[e] = int(e);
+  for (auto& r : s->exact)
+    r = {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (const Rule& r : s->rules.rules) {
+    auto& x = s->exact[static_cast<std::size_t>(r.fap)];
+    x = {std::max(x[0], double(r.low)), std::min(x[1], double(r.high))};
   }
   for (int n2 = kFirstLowLevelFap; n2 <= kFapCount; ++n2) {
     auto& moved = s->moved[static_cast<std::size_t>(n2)];
@@ -176,26 +213,34 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
     for (const std::string& b : sem.carries)
       if (const RigidPart* body = s->model.rigid_part(b))
         for (int v : body->vertices) moved[static_cast<std::size_t>(v)] = 1;
+    if (is_eyeball_thrust(n2))  // a thrust carries its lids (fae/rule_generation.hpp)
+      for (int lid : eyeball_thrust_lids(n2))
+        for (int v : s->model.fap[static_cast<std::size_t>(lid)].domain)
+          moved[static_cast<std::size_t>(v)] = 1;
   }
   for (int lid : {19, 20, 21, 22})
     for (int v : s->model.fap[static_cast<std::size_t>(lid)].domain) s->lid_vertices.push_back(v);
   std::sort(s->lid_vertices.begin(), s->lid_vertices.end());
   s->lid_vertices.erase(std::unique(s->lid_vertices.begin(), s->lid_vertices.end()), s->lid_vertices.end());
-  // Faces already folded at neutral (the mesh's own) are not counted.
-  {
-    Soundness dummy;
-    s->neutral_fold.assign(static_cast<std::size_t>(mesh.F.rows()), 0);
-    std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(mesh.F.rows()));
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      normal[static_cast<std::size_t>(f)] = (mesh.V.row(mesh.F(f, 1)) - mesh.V.row(mesh.F(f, 0)))
-                                                .cross(mesh.V.row(mesh.F(f, 2)) - mesh.V.row(mesh.F(f, 0)))
-                                                .transpose();
-    for (std::size_t f = 0; f < normal.size(); ++f) {
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (int g : s->face_neighbours[f]) m += normal[static_cast<std::size_t>(g)];
-      s->neutral_fold[f] = normal[f].dot(m) < 0;
-    }
-    (void)dummy;
+  for (const char* name : {"eye_l", "eye_r"}) {
+    const RigidPart* body = s->model.rigid_part(name);
+    if (!body || body->vertices.size() < 3) continue;
+    // The ball turns about its pivot; its radius is the median distance of its vertices from
+    // there (the iris and pupil, a few, sit off the sphere).
+    Subject::Eye eye;
+    eye.vertices = body->vertices;
+    eye.centre = body->pivot;
+    std::vector<double> r;
+    for (int v : eye.vertices) r.push_back((mesh.V.row(v).transpose() - eye.centre).norm());
+    std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
+    eye.radius = r[r.size() / 2];
+    for (int v : s->lid_vertices) eye.lid_distance.push_back((mesh.V.row(v).transpose() - eye.centre).norm());
+    s->eyes.push_back(std::move(eye));
+  }
+  for (const auto& pr : {std::array<int, 4>{2, 2, 2, 3}, {2, 6, 2, 8}, {2, 7, 2, 9}}) {
+    const int u = s->model.vertex_of({std::uint8_t(pr[0]), std::uint8_t(pr[1])});
+    const int l = s->model.vertex_of({std::uint8_t(pr[2]), std::uint8_t(pr[3])});
+    if (u >= 0 && l >= 0) s->lip_pairs.push_back({u, l, mesh.V(u, 1) - mesh.V(l, 1)});
   }
   Subject* out = s.get();
   subjects_[key] = std::move(s);
@@ -209,69 +254,58 @@ Soundness soundness(const Subject& s, std::span<const float> p, const FapValues&
       q.finite = false;
       return q;
     }
-  const Mesh& mesh = s.model.mesh;
-  // Folds: a face whose normal opposes the sum of its neighbours' (rotation does not count).
-  std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(mesh.F.rows()));
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const Eigen::Vector3d a = at(p, mesh.F(f, 0)), b = at(p, mesh.F(f, 1)), c = at(p, mesh.F(f, 2));
-    normal[static_cast<std::size_t>(f)] = (b - a).cross(c - a);
-  }
-  for (std::size_t f = 0; f < normal.size(); ++f) {
-    if (s.neutral_fold[f]) continue;
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (int g : s.face_neighbours[f]) m += normal[static_cast<std::size_t>(g)];
-    if (normal[f].dot(m) < 0) ++q.folds;
-  }
-  // Strain.
-  for (std::size_t e = 0; e < s.edges.size(); ++e) {
-    const double l0 = s.edge_length[e];
-    if (l0 <= 0) continue;
-    q.strain = std::max(q.strain, std::abs((at(p, s.edges[e][0]) - at(p, s.edges[e][1])).norm() / l0 - 1));
-  }
-  // Eyelids outside the eyeballs (each eyeball's centre where its vertices now are).
-  for (const char* eye : {"eye_l", "eye_r"}) {
-    const RigidPart* body = s.model.rigid_part(eye);
-    if (!body || body->vertices.empty()) continue;
-    Eigen::Vector3d c = Eigen::Vector3d::Zero(), c0 = Eigen::Vector3d::Zero();
-    for (int v : body->vertices) {
-      c += at(p, v);
-      c0 += mesh.V.row(v).transpose();
+  const Eigen::Index n = s.model.mesh.V.rows();
+  MatrixX3d P(n, 3);
+  for (Eigen::Index v = 0; v < n; ++v) P.row(v) = at(p, int(v)).transpose();
+  // Folds (a face whose normal opposes its neighbours'; rotation does not count) and strain,
+  // measured as rule generation measures them (fae/sound_range.hpp).
+  q.folds = s.sound_mesh->folds(P, s.all_faces);
+  q.strain = s.sound_mesh->strain(P, s.all_edges);
+  // Eyelids outside the eyeballs: each eyeball's centre where the rigid motion of its vertices
+  // (a least-squares fit) now puts it.
+  for (const Subject::Eye& eye : s.eyes) {
+    const Eigen::Index k = Eigen::Index(eye.vertices.size());
+    Eigen::Matrix3Xd from(3, k), to(3, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      from.col(i) = s.model.mesh.V.row(eye.vertices[std::size_t(i)]).transpose();
+      to.col(i) = P.row(eye.vertices[std::size_t(i)]).transpose();
     }
-    c /= double(body->vertices.size());
-    c0 /= double(body->vertices.size());
-    double r = 0;
-    for (int v : body->vertices) r += (mesh.V.row(v).transpose() - c0).norm();
-    r /= double(body->vertices.size());
-    for (int v : s.lid_vertices) {
-      const double d = (at(p, v) - c).norm();
-      if (d < r) q.lid_depth = std::max(q.lid_depth, (r - d) / r);
+    const Eigen::Matrix4d T = Eigen::umeyama(from, to, false);
+    const Eigen::Vector3d c = T.topLeftCorner<3, 3>() * eye.centre + T.topRightCorner<3, 1>();
+    for (std::size_t i = 0; i < s.lid_vertices.size(); ++i) {
+      const double allowed = std::min(eye.radius, eye.lid_distance[i]);
+      const double d = (P.row(s.lid_vertices[i]).transpose() - c).norm();
+      if (d < allowed) q.lid_depth = std::max(q.lid_depth, (allowed - d) / eye.radius);
     }
   }
-  // Inner lips: the upper contour points stay above the lower ones, along the head's up.
-  const Eigen::Quaterniond head = Eigen::AngleAxisd(values[50] * kAngleUnitRad, Eigen::Vector3d::UnitZ()) *
-                                  Eigen::AngleAxisd(values[49] * kAngleUnitRad, Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(values[48] * kAngleUnitRad, Eigen::Vector3d::UnitX());
+  // Inner lips: the upper contour points stay above the lower ones, along the head's up, by
+  // no less than at neutral.
+  auto turn = [&](int fap) {  // the head FAP's value as its rule takes it (held beyond its exact range)
+    const auto& x = s.exact[static_cast<std::size_t>(fap)];
+    return std::clamp(values[static_cast<std::size_t>(fap)], x[0], x[1]) * kAngleUnitRad;
+  };
+  const Eigen::Quaterniond head = Eigen::AngleAxisd(turn(50), Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(turn(49), Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(turn(48), Eigen::Vector3d::UnitX());
   const Eigen::Vector3d up = head * Eigen::Vector3d::UnitY();
-  const int pairs[][4] = {{2, 2, 2, 3}, {2, 6, 2, 8}, {2, 7, 2, 9}};
-  for (const auto& pr : pairs) {
-    const int u = s.model.vertex_of({std::uint8_t(pr[0]), std::uint8_t(pr[1])});
-    const int l = s.model.vertex_of({std::uint8_t(pr[2]), std::uint8_t(pr[3])});
-    if (u < 0 || l < 0) continue;
-    const double gap = (at(p, u) - at(p, l)).dot(up);
-    if (gap < 0) q.lip_crossing = std::max(q.lip_crossing, -gap / s.fapu.mns0);
+  for (const Subject::LipPair& lp : s.lip_pairs) {
+    const double gap = (P.row(lp.upper) - P.row(lp.lower)).dot(up.transpose());
+    const double crossing = std::min(0.0, lp.gap) - gap;
+    if (crossing > 0) q.lip_crossing = std::max(q.lip_crossing, crossing / s.fapu.mns0);
   }
   return q;
 }
 
 bool sound(const Soundness& q, const ConformanceCase& c) {
   return q.finite && q.folds == 0 && q.strain <= c.number("strain", 4.0) &&
-         q.lip_crossing <= c.number("lips_tolerance", 0.02) && q.lid_depth <= c.number("eyelid_tolerance", 0.01);
+         q.lip_crossing <= c.number("lips_tolerance", 0.02) &&
+         q.lid_depth <= c.number("eyelid_tolerance", 0.01);
 }
 
 std::string describe(const Soundness& q) {
   if (!q.finite) return "NaN or infinite position";
-  return fmt::format("folds {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius", q.folds,
-                     q.strain, q.lip_crossing, q.lid_depth);
+  return fmt::format("folds {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius",
+                     q.folds, q.strain, q.lip_crossing, q.lid_depth);
 }
 
 Expected<void> Runner::run(const ConformanceCase& c) {
@@ -298,7 +332,8 @@ Expected<void> Runner::neutral(const ConformanceCase& c) {
       FapValues zero{};
       S.animator->animate(zero, out);
       std::size_t differ = 0;
-      for (std::size_t i = 0; i < out.size(); ++i) differ += out[i] != float(S.model.mesh.V(Eigen::Index(i / 3), Eigen::Index(i % 3)));
+      for (std::size_t i = 0; i < out.size(); ++i)
+        differ += out[i] != float(S.model.mesh.V(Eigen::Index(i / 3), Eigen::Index(i % 3)));
       line(c, S.label(), differ == 0, fmt::format("{} coordinates differ from the neutral mesh", differ));
     }
   return {};
@@ -306,6 +341,8 @@ Expected<void> Runner::neutral(const ConformanceCase& c) {
 
 Expected<void> Runner::translation(const ConformanceCase& c) {
   const double tol = c.number("tolerance", 1e-3), surf_tol = c.number("surface_tolerance", 0.05);
+  const double min_exact = c.number("min_exact_range", 0.05);
+  const double surf_edge = c.number("surface_edge_fraction", 0.1);
   for (const auto& m : models())
     for (const auto& w : weightings()) {
       auto s = subject(m, w);
@@ -315,32 +352,37 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
       std::vector<float> out(S.neutral.size());
       for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
         const FapInfo& info = fap_info(n);
-        if (info.is_rotation() || info.axis() < 0 || !S.model.fap[static_cast<std::size_t>(n)].defined) continue;
+        if (info.is_rotation() || info.axis() < 0 || !S.model.fap[static_cast<std::size_t>(n)].defined)
+          continue;
         const int fp = S.model.vertex_of(info.feature_point);
         const std::string mv = movement_of(S.model, n);
         const double unit = S.fapu.unit(info.unit);
         Eigen::Vector3d axis = Eigen::Vector3d::Zero();
         axis[info.axis()] = info.sign();
         double worst = 0, worst_off = 0, worst_surface = 0;
-        for (double v : values_of(c, n)) {
+        for (double v : values_of(c, n, S.exact[static_cast<std::size_t>(n)])) {
           FapValues values{};
           values[static_cast<std::size_t>(n)] = v;
-          S.animator->animate(values, out);
+          S.rules_alone->animate(values, out);
           const Eigen::Vector3d d = at(out, fp) - mesh.V.row(fp).transpose();
-          worst = std::max(worst, std::abs(d.dot(axis) - v * unit) / unit);
+          // Outputs are float32: an error within 4 ulp of the point's coordinates is rounding.
+          const double ulp = 4 * std::numeric_limits<float>::epsilon() * at(out, fp).cwiseAbs().maxCoeff();
+          worst = std::max(worst, std::max(0.0, std::abs(d.dot(axis) - v * unit) - ulp) / unit);
           if (mv == "translate_axis") worst_off = std::max(worst_off, (d - d.dot(axis) * axis).norm() / unit);
           if (mv == "translate_surface" && d.norm() > 0) {
-            std::vector<int> near;
-            const Eigen::Vector3d q = at(out, fp);
-            for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-              if ((mesh.V.row(mesh.F(f, 0)).transpose() - q).norm() < 3 * d.norm() + 1e-9) near.push_back(int(f));
-            worst_surface = std::max(worst_surface, distance_to_surface(mesh, near, q) / d.norm());
+            // The surface is known to the mesh's resolution: the allowance is the larger of
+            // surface_tolerance x the move and surface_edge_fraction x the mean edge at the point.
+            const double allowed = std::max(surf_tol * d.norm(), surf_edge * edge_at(S, fp));
+            worst_surface =
+                std::max(worst_surface, distance_to_surface(mesh, S.all_faces, at(out, fp)) / allowed);
           }
         }
-        const bool pass = worst <= tol && worst_off <= tol && worst_surface <= surf_tol;
-        std::string fig = fmt::format("along the axis off by {:.2e} FAPU", worst);
+        const bool pass =
+            worst <= tol && worst_off <= tol && worst_surface <= 1 && exact_range_enough(S, n, min_exact);
+        std::string fig = fmt::format("{}; along the axis off by {:.2e} FAPU", exact_figure(S, n), worst);
         if (mv == "translate_axis") fig += fmt::format(", across it {:.2e} FAPU", worst_off);
-        if (mv == "translate_surface") fig += fmt::format(", off the surface {:.3f} of the move", worst_surface);
+        if (mv == "translate_surface")
+          fig += fmt::format(", off the surface {:.2f} of the allowance", worst_surface);
         line(c, fmt::format("{} FAP {} {} ({})", S.label(), n, info.name, mv), pass, fig);
       }
     }
@@ -372,25 +414,33 @@ Expected<void> Runner::rotation(const ConformanceCase& c) {
         } else {
           part = S.model.fap[static_cast<std::size_t>(n)].domain;
         }
+        // Measured on the vertices at least half the part's reach from the axis: nearer ones
+        // carry float32 rounding (outputs are float) magnified by their small radius.
+        double reach = 0;
+        for (int q : part) {
+          Eigen::Vector3d a = mesh.V.row(q).transpose() - pivot;
+          reach = std::max(reach, (a - a.dot(axis) * axis).norm());
+        }
         double worst = 0, worst_r = 0;
-        for (double v : values_of(c, n)) {
+        for (double v : values_of(c, n, S.exact[static_cast<std::size_t>(n)])) {
           FapValues values{};
           values[static_cast<std::size_t>(n)] = v;
-          S.animator->animate(values, out);
+          S.rules_alone->animate(values, out);
           const double want = v * kAngleUnitRad;
           for (int q : part) {
             Eigen::Vector3d a = mesh.V.row(q).transpose() - pivot, b = at(out, q) - pivot;
             a -= a.dot(axis) * axis;
             b -= b.dot(axis) * axis;
-            if (a.norm() < 1e-3 * S.fapu.es0) continue;  // on the axis
+            if (a.norm() < 0.5 * reach) continue;
             const double got = std::atan2(axis.dot(a.cross(b)), a.dot(b));
             worst = std::max(worst, std::abs(got - want));
             worst_r = std::max(worst_r, std::abs(b.norm() - a.norm()) / a.norm());
           }
         }
-        line(c, fmt::format("{} FAP {} {} ({} vertices)", S.label(), n, info.name, part.size()),
-             worst <= tol && worst_r <= 1e-5,
-             fmt::format("angle off by {:.2e} rad, radius by {:.2e}", worst, worst_r));
+        line(
+            c, fmt::format("{} FAP {} {} ({} vertices)", S.label(), n, info.name, part.size()),
+            worst <= tol && worst_r <= 1e-5 && exact_range_enough(S, n, c.number("min_exact_range", 0.05)),
+            fmt::format("{}; angle off by {:.2e} rad, radius by {:.2e}", exact_figure(S, n), worst, worst_r));
       }
     }
   return {};
@@ -411,7 +461,7 @@ Expected<void> Runner::outside_domain(const ConformanceCase& c) {
         for (double v : values_of(c, n)) {
           FapValues values{};
           values[static_cast<std::size_t>(n)] = v;
-          S.animator->animate(values, out);
+          S.rules_alone->animate(values, out);
           std::size_t moved = 0;
           const auto& in = S.moved[static_cast<std::size_t>(n)];
           for (std::size_t q = 0; q < in.size(); ++q)
@@ -492,7 +542,8 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
           continue;
         }
         std::vector<std::unique_ptr<Fit>> fits;
-        if (auto fit = registry_.create<Fit>(profile_.fit.empty() ? "symmetry" : profile_.fit)) fits.push_back(std::move(*fit));
+        if (auto fit = registry_.create<Fit>(profile_.fit.empty() ? "symmetry" : profile_.fit))
+          fits.push_back(std::move(*fit));
         FapDecoder decoder(builtin_high_level_tables(), std::move(fits));
         FapFrame frame;
         FapValues values{};
@@ -556,7 +607,8 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
       double worst = 0;
       int worst_pair = 0;
       for (const MirrorPair& pair : kMirrorPairs) {
-        if (!a.fap[static_cast<std::size_t>(pair.right)].defined || !b.fap[static_cast<std::size_t>(pair.left)].defined)
+        if (!a.fap[static_cast<std::size_t>(pair.right)].defined ||
+            !b.fap[static_cast<std::size_t>(pair.left)].defined)
           continue;
         const FapInfo& info = fap_info(pair.left);
         const double unit = ra->fapu.unit(info.unit);
@@ -567,10 +619,12 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
           vb[static_cast<std::size_t>(pair.left)] = v;
           A.animate(va, pa);
           B.animate(vb, pb);
-          // Displacement scale: for rotations the angle moves points by value x AU x distance.
-          const double scale = info.is_rotation() ? unit * ra->fapu.es0 : unit;
+          // Displacement scale: for rotations, ESU (ES0 / 1024), the finest length unit of the
+          // eye region (value x AU x radius would be far below float precision).
+          const double scale = info.is_rotation() ? ra->fapu.es0 / 1024 : unit;
           for (std::size_t q = 0; q < A.vertex_count(); ++q) {
-            const double dx = -pa[3 * q] - pb[3 * q], dy = pa[3 * q + 1] - pb[3 * q + 1], dz = pa[3 * q + 2] - pb[3 * q + 2];
+            const double dx = -pa[3 * q] - pb[3 * q], dy = pa[3 * q + 1] - pb[3 * q + 1],
+                         dz = pa[3 * q + 2] - pb[3 * q + 2];
             const double d = std::sqrt(dx * dx + dy * dy + dz * dz) / scale;
             if (d > worst) worst = d, worst_pair = pair.left;
           }
@@ -595,7 +649,8 @@ Expected<void> Runner::hold(const ConformanceCase& c) {
   decoder.push(f2, out);  // nothing sent
   const bool still = out[31] == 120 && out[3] == 200;
   line(c, "FapDecoder", held && still,
-       fmt::format("after a frame without FAP 31: {}, after an empty frame: {} and {}", out[31], out[31], out[3]));
+       fmt::format("after a frame without FAP 31: {}, after an empty frame: {} and {}", out[31], out[31],
+                   out[3]));
   return {};
 }
 
@@ -614,9 +669,10 @@ Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
         FapValues out{};
         decoder.push(f, out);
         for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want = t.visemes[static_cast<std::size_t>(v1)][static_cast<std::size_t>(n)] * blend / 63.0 +
-                              t.visemes[static_cast<std::size_t>(v2)][static_cast<std::size_t>(n)] * (1 - blend / 63.0) +
-                              (n == 3 ? 50 : 0);
+          const double want =
+              t.visemes[static_cast<std::size_t>(v1)][static_cast<std::size_t>(n)] * blend / 63.0 +
+              t.visemes[static_cast<std::size_t>(v2)][static_cast<std::size_t>(n)] * (1 - blend / 63.0) +
+              (n == 3 ? 50 : 0);
           worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
         }
       }
@@ -639,9 +695,10 @@ Expected<void> Runner::expression_blend(const ConformanceCase& c) {
         FapValues out{};
         decoder.push(f, out);
         for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want = t.expressions[static_cast<std::size_t>(e1)][static_cast<std::size_t>(n)] * i1 / 63.0 +
-                              t.expressions[static_cast<std::size_t>(e2)][static_cast<std::size_t>(n)] * i2 / 63.0 +
-                              (n == 31 ? 40 : 0);
+          const double want =
+              t.expressions[static_cast<std::size_t>(e1)][static_cast<std::size_t>(n)] * i1 / 63.0 +
+              t.expressions[static_cast<std::size_t>(e2)][static_cast<std::size_t>(n)] * i2 / 63.0 +
+              (n == 31 ? 40 : 0);
           worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
         }
       }

@@ -8,7 +8,8 @@
 // held at the bottom of 2.1's circle (theta = pi - alpha) for larger F. Negative values close
 // the jaw beyond neutral by the mirrored law: 2.1 rises by |F| * MNS along the same arc (theta
 // < 0, the same formula), held at the top of the circle. Vertex i turns by w_i * theta(F).
-// Tabulated (docs/movements.md); stage rigid_parts.
+// Tabulated as one angle law times each vertex's weight (a separable rule, docs/movements.md);
+// exact range [-reach_up, reach]; stage rigid_parts.
 #include "../movement_plugin.hpp"
 
 namespace fae {
@@ -73,10 +74,11 @@ Expected<Rule> make_rule(const MovementInput& in) {
   Rule rule = start_rule(in, RuleKind::rotation, RuleStage::rigid_parts);
   rule.axis = Eigen::Vector3f::UnitX();
   rule.pivot = pivot->cast<float>();
-  tabulate(rule, borders, in.domain.size(), [&](double F, std::vector<double>& out) {
-    const double t = theta(F);
-    for (std::size_t i = 0; i < in.domain.size(); ++i) out[i] = double(in.weights[i]) * t;
-  });
+  // Separable: vertex i turns by w_i x theta(F). Exact between 2.1 at the top and at the
+  // bottom of its circle; held beyond.
+  tabulate_separable(rule, borders, std::vector<float>(in.weights.begin(), in.weights.end()), theta);
+  rule.low = static_cast<float>(-reach_up);
+  rule.high = static_cast<float>(reach);
   return finished(kId, in, std::move(rule));
 }
 

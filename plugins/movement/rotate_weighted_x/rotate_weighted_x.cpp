@@ -81,6 +81,11 @@ Expected<Rule> make_rule(const MovementInput& in) {
   tabulate(rule, borders, n, [&](double F, std::vector<double>& out) {
     for (std::size_t i = 0; i < n; ++i) out[i] = theta(circle[i], F);
   });
+  // Exact while the feature point is between the top and the bottom of its circle.
+  if (fc.rate != 0) {
+    rule.low = static_cast<float>(std::min(0.0, std::min(breaks[0], breaks[1])));
+    rule.high = static_cast<float>(std::max(0.0, std::max(breaks[0], breaks[1])));
+  }
   return finished(kId, in, std::move(rule));
 }
 

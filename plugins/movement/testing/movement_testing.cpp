@@ -87,7 +87,7 @@ Rule restricted(const Rule& rule, const std::vector<int>& vertices) {
   Rule out = rule;
   out.vertices.clear();
   out.table.clear();
-  const std::size_t per = static_cast<std::size_t>(rule.intervals() * rule.entry_size());
+  const std::size_t per = rule.vertex_stride();
   for (std::size_t i = 0; i < rule.vertices.size(); ++i)
     if (std::find(vertices.begin(), vertices.end(), rule.vertices[i]) != vertices.end()) {
       out.vertices.push_back(rule.vertices[i]);

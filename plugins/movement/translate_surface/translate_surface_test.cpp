@@ -47,7 +47,8 @@ TEST(TranslateSurface, FeaturePointMovesByExactlyTheValue) {
 }
 
 // Raising a brow by 300 ENS (about 14 mm on the head) moves it back over the forehead: it stays
-// within 0.6 mm of the neutral skin where translate_axis ends 4 mm or more in front of it.
+// within 0.6 mm of the neutral skin where translate_axis ends 4 mm or more in front of it (the
+// cheeks, flatter: 0.5 mm at 400 MNS), and at least twice as close as translate_axis.
 TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
   const FaceModel& m = head();
   auto axis_plugin = make(builtin_descriptor_translate_axis());
@@ -60,7 +61,7 @@ TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
                           {33, {-200, 100, 300}, 4.0},       {34, {-200, 100, 300}, 4.0},
                           {35, {-300, 150, 300}, 4.0},       {36, {-300, 300}, 4.0},
                           {37, {-300, -150, 150, 300}, 4.0}, {38, {-300, 150}, 4.0},
-                          {41, {50, 100, 200}, 1.0},         {42, {50, 100, 200}, 1.0}};
+                          {41, {100, 200, 400}, 0.5},        {42, {100, 200, 400}, 0.5}};
   for (const Check& k : checks) {
     SCOPED_TRACE("FAP " + std::to_string(k.fap));
     const Case c = head_case(k.fap);
@@ -69,7 +70,7 @@ TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
     ASSERT_TRUE(surface && straight);
     const int fv = m.vertex_of(fap_info(k.fap).feature_point);
     const Rule s1 = restricted(*surface, {fv}), a1 = restricted(*straight, {fv});
-    double widest = 0, axis_off = 0;
+    double widest = 0, axis_off = 0, surface_off = 0;
     for (double F : k.values) {
       const double ds =
           distance_to_surface(m.mesh, applied(s1, F, m.mesh.V).row(fv).transpose(), skin_faces());
@@ -79,9 +80,11 @@ TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
       if (std::abs(F) >= widest) {
         widest = std::abs(F);
         axis_off = std::max(axis_off, da);
+        surface_off = std::max(surface_off, ds);
       }
     }
     EXPECT_GT(axis_off, k.axis_leaves);
+    EXPECT_LT(surface_off, 0.5 * axis_off);  // at least twice as close as the straight move
   }
 }
 

@@ -1,0 +1,178 @@
+// The animator against the plain reference, rules held beyond their sound range, lip contact
+// and the lids an eyeball thrust carries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fae/animator.hpp"
+#include "fae/builtin_plugins.hpp"
+#include "fae/model_source.hpp"
+#include "fae/registry.hpp"
+#include "fae/rule.hpp"
+#include "fae/rule_generation.hpp"
+#include "fae/sound_range.hpp"
+
+namespace fae {
+namespace {
+
+struct Built {
+  FaceModel model;
+  RuleSet rules;
+};
+
+const Built& head(bool lip_contact = true) {
+  static const auto make = [](bool contact) {
+    Registry registry;
+    EXPECT_TRUE(add_builtin_plugins(registry));
+#ifdef FAE_DEFAULT_PLUGIN_DIR
+    registry.load_directory(FAE_DEFAULT_PLUGIN_DIR);
+#endif
+    Diagnostics diag;
+    auto model = load_model_source("builtin:2000", diag);
+    EXPECT_TRUE(model) << model.error().message;
+    RuleOptions options;
+    options.lip_contact = contact;
+    auto rules = generate_rules(*model, registry, options, diag);
+    EXPECT_TRUE(rules) << rules.error().message;
+    return Built{std::move(*model), std::move(*rules)};
+  };
+  static const Built with = make(true), without = make(false);
+  return lip_contact ? with : without;
+}
+
+Eigen::Vector3d at(const std::vector<float>& p, int v) {
+  return {p[std::size_t(v) * 3], p[std::size_t(v) * 3 + 1], p[std::size_t(v) * 3 + 2]};
+}
+
+TEST(Animator, MatchesTheReferenceOnRandomFrames) {
+  const Built& b = head();
+  const Animator animator(b.model.mesh, b.rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  std::mt19937 rng(7);
+  const double scale = b.rules.fapu.es0;
+  for (int frame = 0; frame < 20; ++frame) {
+    FapValues values{};
+    for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+      if (n >= 48 && n <= 50) continue;  // one head turn a frame (fused turns compose, see below)
+      std::uniform_real_distribution<double> u(-0.3, 0.3);
+      values[std::size_t(n)] = std::round(u(rng) * fap_info(n).default_range_fapu());
+      if (fap_info(n).direction == Direction::unidirectional)
+        values[std::size_t(n)] = std::abs(values[std::size_t(n)]);
+    }
+    values[std::size_t(48 + frame % 3)] = (frame % 2 ? 1 : -1) * 0.2 * fap_info(48).default_range_fapu();
+    animator.animate(values, out);
+    const MatrixX3d want = animate_reference(b.model.mesh, b.rules, values);
+    double worst = 0;
+    for (Eigen::Index v = 0; v < want.rows(); ++v)
+      worst = std::max(worst, (at(out, int(v)) - want.row(v).transpose()).norm());
+    EXPECT_LT(worst / scale, 1e-4) << "frame " << frame;
+  }
+}
+
+// A flat 3 x 3 grid, unit spacing; a rule moves the centre vertex along +x at one unit per
+// FAP unit: it crosses its right neighbour's edge at F = 1, and the face folds there.
+TEST(SoundRange, StopsWhereTheFaceFolds) {
+  Mesh grid;
+  grid.V.resize(9, 3);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) grid.V.row(j * 3 + i) << i, j, 0;
+  grid.F.resize(8, 3);
+  int f = 0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int a = j * 3 + i;
+      grid.F.row(f++) << a, a + 1, a + 4;
+      grid.F.row(f++) << a, a + 4, a + 3;
+    }
+  Rule r;
+  r.fap = 3;
+  r.borders = {-10, 0, 10};
+  r.vertices = {4};
+  r.table = {1, 0, 0, 1, 0, 0};
+  const SoundMesh sound(grid);
+  SoundRangeOptions o;
+  o.range = 10;
+  o.max_strain = 100;
+  const auto range = sound_range(r, sound, o);
+  EXPECT_GT(range[1], 0.9);
+  EXPECT_LE(range[1], 1.0);
+  EXPECT_LT(range[0], -0.9);
+  EXPECT_GE(range[0], -1.0);
+  // Past the limit the held rule does what it did at the limit; within, what it did before.
+  Rule held = r;
+  hold_outside(held, float(range[0]), float(range[1]));
+  EXPECT_FLOAT_EQ(held.high, float(range[1]));
+  for (double F : {-5.0, -0.5, 0.25, 0.8, 3.0, 50.0}) {
+    MatrixX3d a = grid.V, want = grid.V;
+    apply_rule_reference(held, F, a);
+    apply_rule_reference(r, std::clamp(F, range[0], range[1]), want);
+    EXPECT_NEAR(a(4, 0), want(4, 0), 1e-6) << "F = " << F;
+  }
+  // The strain bound: an edge may not stretch past 1 + max_strain.
+  o.max_strain = 0.25;
+  EXPECT_LE(sound_range(r, sound, o)[1], 0.25 + 1e-6);
+}
+
+TEST(GeneratedRules, HoldWithinTheirSoundRange) {
+  const Built& b = head();
+  const SoundMesh sound(b.model.mesh);
+  for (const Rule& r : b.rules.rules) {
+    ASSERT_LE(r.low, 0.0f);
+    ASSERT_GE(r.high, 0.0f);
+    const double R = fap_info(r.fap).default_range_fapu();
+    MatrixX3d edge = b.model.mesh.V, beyond = b.model.mesh.V;
+    if (std::isfinite(r.high) && r.high < R) {
+      apply_rule_reference(r, r.high, edge);
+      apply_rule_reference(r, R, beyond);
+      EXPECT_LT((edge - beyond).cwiseAbs().maxCoeff(), 1e-9) << "FAP " << r.fap << " beyond its high";
+    }
+  }
+}
+
+double lip_gap(const FaceModel& m, const std::vector<float>& p) {
+  return at(p, m.vertex_of({2, 2})).y() - at(p, m.vertex_of({2, 3})).y();
+}
+
+TEST(LipContact, UpperLipStopsOnTheLowerOne) {
+  const Built& b = head();
+  const Animator animator(b.model.mesh, b.rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  const double g0 = std::min(
+      0.0, b.model.mesh.V(b.model.vertex_of({2, 2}), 1) - b.model.mesh.V(b.model.vertex_of({2, 3}), 1));
+  for (int fap : {4, 5, 8, 51}) {
+    FapValues values{};
+    values[std::size_t(fap)] = fap_info(fap).default_range_fapu();
+    animator.animate(values, out);
+    EXPECT_GE(lip_gap(b.model, out), g0 - 1e-4 * b.rules.fapu.mns0) << "FAP " << fap;
+  }
+  // Jaw open, lower lip raised by less than the opening: no contact, the rules act alone.
+  const Built& free = head(false);
+  const Animator alone(free.model.mesh, free.rules);
+  std::vector<float> ref(out.size());
+  FapValues open{};
+  open[3] = 800;
+  animator.animate(open, out);
+  const double opening = lip_gap(b.model, out);
+  EXPECT_GT(opening, 0.3 * b.rules.fapu.mns0);
+  open[5] = 0.5 * opening / b.rules.fapu.mns0 * 1024;
+  animator.animate(open, out);
+  alone.animate(open, ref);
+  EXPECT_EQ(out, ref);
+  EXPECT_GT(lip_gap(b.model, out), 0.4 * opening);
+}
+
+TEST(EyeballThrust, CarriesTheLids) {
+  const Built& b = head();
+  const Animator animator(b.model.mesh, b.rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  FapValues values{};
+  values[27] = 150;
+  animator.animate(values, out);
+  const int lid = b.model.vertex_of({3, 1});  // upper eyelid, left
+  ASSERT_GE(lid, 0);
+  EXPECT_GT(at(out, lid).z() - b.model.mesh.V(lid, 2), 0.25 * 150 * b.rules.fapu.es0 / 1024);
+}
+
+}  // namespace
+}  // namespace fae
