@@ -6,8 +6,8 @@
 #include "fae/mesh_io.hpp"
 #include "fae/model_check.hpp"
 #include "fae/model_io.hpp"
-#include "fae/semantics.hpp"
 #include "fae/model_source.hpp"
+#include "fae/semantics.hpp"
 
 namespace fae::cli {
 

@@ -2,9 +2,9 @@
 
 #include "commands.hpp"
 #include "fae/mesh_topology.hpp"
+#include "fae/model_source.hpp"
 #include "fae/render.hpp"
 #include "fae/weighting.hpp"
-#include "fae/model_source.hpp"
 
 namespace fae::cli {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The `fae` subcommands, each in its own file; main.cpp parses the command line into these.
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +24,7 @@ struct DecodeOptions {
   std::string format;
   std::optional<double> fps;
   std::string output_dir = "fae-out";
-  std::string weighting;                   // for every FAP; empty: the model's, else fae_bounds
+  std::string weighting;  // for every FAP; empty: the model's, else fae_bounds
   std::vector<std::string> fits{"symmetry"};
   bool obj = true, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
   std::string view = "front";

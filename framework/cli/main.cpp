@@ -1,8 +1,8 @@
 // fae: the Facial Animation Engine command. Exit codes: 0 success, 1 bad input, 2 bad usage.
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 
 #include "commands.hpp"
 #include "fae/render.hpp"
@@ -34,14 +34,19 @@ int main(int argc, char** argv) {
 
   DecodeOptions decode;
   auto* dec = app.add_subcommand("decode", "Decode a FAP stream and animate a face model with it");
-  dec->add_option("--model", decode.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")->capture_default_str();
+  dec->add_option("--model", decode.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")
+      ->capture_default_str();
   dec->add_option("--fap", decode.fap, "FAP stream to decode, or builtin (10 s showing what FAPs do)")
       ->capture_default_str();
-  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")->type_name("ID");
-  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")->check(CLI::PositiveNumber);
+  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")
+      ->type_name("ID");
+  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")
+      ->check(CLI::PositiveNumber);
   dec->add_option("-o,--output", decode.output_dir, "Output directory")->capture_default_str();
-  dec->add_option("--weighting", decode.weighting, "Weighting plugin for every FAP (default: the model's, else fae_bounds)");
-  dec->add_option("--fit", decode.fits, "Fill-in plugins, in order (none: no fill-in)")->capture_default_str();
+  dec->add_option("--weighting", decode.weighting,
+                  "Weighting plugin for every FAP (default: the model's, else fae_bounds)");
+  dec->add_option("--fit", decode.fits, "Fill-in plugins, in order (none: no fill-in)")
+      ->capture_default_str();
   dec->add_flag("!--no-obj", decode.obj, "No OBJ per frame");
   dec->add_flag("!--no-gltf", decode.gltf, "No glTF animation");
   dec->add_flag("!--gltf-json", decode.glb, "Write animation.gltf + .bin instead of animation.glb");
@@ -101,10 +106,12 @@ int main(int argc, char** argv) {
   auto* co = app.add_subcommand("conformance", "Run a profile's conformance suite on the plugins at hand");
   co->add_option("--profile", conf.profile, "simple or calibration")->capture_default_str();
   co->add_option("--model", conf.models, "Model(s) to check (default: the profile's)")->type_name("MODEL");
-  co->add_option("--weighting", conf.weightings, "Weighting plugin(s), or all (default: the profile's)")->type_name("ID");
+  co->add_option("--weighting", conf.weightings, "Weighting plugin(s), or all (default: the profile's)")
+      ->type_name("ID");
   co->add_option("--kernel", conf.kernels, "Calibration: RBF kernel plugin(s), or all")->type_name("ID");
   co->add_option("--case", conf.cases, "Run only these cases")->type_name("ID");
-  co->add_option("--corpus", conf.corpus_dir, "Directory holding fap/*.fap for the corpus case")->capture_default_str();
+  co->add_option("--corpus", conf.corpus_dir, "Directory holding fap/*.fap for the corpus case")
+      ->capture_default_str();
   co->add_flag("--failures", conf.failures_only, "Print only the checks that fail (and the summary)");
 
   try {
@@ -123,7 +130,8 @@ int main(int argc, char** argv) {
   if (ins->parsed()) return run_inspect(host, inspect);
   if (dec->parsed()) {
     if (!fae::parse_view_preset(decode.view)) {
-      fmt::print(stderr, "fae decode: --view {}: expected front, side, three_quarter, back or top\n", decode.view);
+      fmt::print(stderr, "fae decode: --view {}: expected front, side, three_quarter, back or top\n",
+                 decode.view);
       return kBadUsage;
     }
     return run_decode(host, decode);
