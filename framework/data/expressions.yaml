@@ -4,7 +4,7 @@
 # and low-level FAPs sent in the same frame add on top. Signs follow the FAP table: brows
 # (31..36) up, squeeze (37, 38) toward the middle, upper lids (19, 20) down, lower lids (21,
 # 22) up, lip corners (12, 13, 59, 60) up, stretch (6, 7, 53, 54) outward, cheeks (41, 42) up.
-# These are FAE's own figures (docs/visemes-expressions.md).
+# These are FAE's own figures (docs/decode.md).
 fae_expressions: 1
 expressions:
   1:

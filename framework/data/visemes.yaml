@@ -4,7 +4,7 @@
 #   viseme = v1 * blend/63 + v2 * (1 - blend/63)
 # and low-level FAPs sent in the same frame add on top. Signs follow the FAP table: open_jaw
 # (3) and lower_t_midlip (4, 51) move down, raise_b_midlip (5, 52) up, stretch (6, 7, 53, 54)
-# outward, push (16, 17) forward. These are FAE's own figures (docs/visemes-expressions.md).
+# outward, push (16, 17) forward. These are FAE's own figures (docs/decode.md).
 fae_visemes: 1
 visemes:
   1:  {name: PP, phonemes: "p b m", faps: {3: 0, 4: 60, 5: 60, 51: 50, 52: 50, 16: 40, 17: 40}}
