@@ -42,9 +42,9 @@ cases:
     check: corpus
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
     known_open: >-
-      FAPs sound alone fold the face together where their domains overlap (the inner and outer
-      lower lip FAPs 5/10/11/52/57/58 all lowered with the jaw open fold the skin under the lip):
-      their weights add up past 1. Issue 4 stays open on it (docs/conformance.md).
+      FAPs sound alone fold the face together where their domains overlap or meet still skin
+      (a brow against the lid crease, a lip corner's inner and outer FAPs, jaw with lower lip,
+      tongue shift with thrust). Issue 4 stays open on it (docs/conformance.md).
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01
