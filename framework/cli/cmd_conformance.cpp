@@ -35,6 +35,12 @@ int run_conformance_command(const HostOptions& host, const ConformanceCommandOpt
   const int failed = report->failures();
   fmt::print("{}: {} checks, {} passed, {} failed\n", profile->name, report->lines.size(),
              report->lines.size() - static_cast<std::size_t>(failed), failed);
+  for (const ConformanceCase& c : profile->cases) {
+    if (c.known_open.empty()) continue;
+    int n = 0;
+    for (const ConformanceLine& l : report->lines) n += !l.pass && l.case_id == c.id;
+    if (n) fmt::print("{} of the failures are case {}, known open: {}\n", n, c.id, c.known_open);
+  }
   return failed ? kBadInput : kOk;
 }
 
