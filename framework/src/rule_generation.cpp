@@ -23,6 +23,37 @@ bool is_rigid_body(const FaceModel& model, const std::vector<int>& domain) {
   return false;
 }
 
+// A lip corner's inner and outer FAPs of one axis (6/53, 7/54, 12/59, 13/60) split the corner
+// instead of adding up there: along the line from the inner corner point (2.4 or 2.5) to the
+// outer one (8.3 or 8.4), a vertex's share s goes smoothly from 0 at the inner point to 1 at
+// the outer one (held beyond); the inner FAP keeps (1 - s) of its weight, the outer s. Each
+// stays exact at its own point; sent together with one value they move the corner by it.
+void share_lip_corners(const FaceModel& model, std::array<std::vector<float>, kFapCount + 1>& w) {
+  struct Pair {
+    int inner, outer;
+    FeaturePointId inner_point, outer_point;
+  };
+  const Pair pairs[] = {
+      {6, 53, {2, 4}, {8, 3}}, {12, 59, {2, 4}, {8, 3}}, {7, 54, {2, 5}, {8, 4}}, {13, 60, {2, 5}, {8, 4}}};
+  for (const Pair& p : pairs) {
+    const auto a = model.feature_point(p.inner_point), b = model.feature_point(p.outer_point);
+    if (!a || !b || (*b - *a).squaredNorm() <= 0) continue;
+    const Eigen::Vector3d ab = *b - *a;
+    auto share = [&](int v) {
+      const double t =
+          std::clamp((model.mesh.V.row(v).transpose() - *a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      return t * t * (3 - 2 * t);
+    };
+    for (int n : {p.inner, p.outer}) {
+      const auto& dom = model.fap[static_cast<std::size_t>(n)].domain;
+      auto& wn = w[static_cast<std::size_t>(n)];
+      if (wn.size() != dom.size()) continue;
+      for (std::size_t i = 0; i < dom.size(); ++i)
+        wn[i] *= static_cast<float>(n == p.inner ? 1 - share(dom[i]) : share(dom[i]));
+    }
+  }
+}
+
 // The jaw carries the lower lip: between the mouth corners (2.4, 2.5) the domain's vertices
 // at or below the inner lower lip (2.3) turn with the jaw in full over the middle half of the
 // mouth, falling smoothly to the weighting's own weight at the corners.
@@ -159,6 +190,8 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   std::map<std::string, std::unique_ptr<Weighting>> weightings;
   std::vector<Rule> rules;
 
+  // Pass 1: every FAP's weights; then a lip corner's inner and outer FAPs share it.
+  std::array<std::vector<float>, kFapCount + 1> all_weights;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
     if (!s.defined || s.domain.empty()) continue;
@@ -167,15 +200,13 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     if (fp_vertex < 0)
       return make_error(ErrorCode::invalid_model, fmt::format("FAP {} {}: feature point {} is missing", n,
                                                               info.name, info.feature_point.str()));
-    std::string movement_id = s.movement;
-    if (auto it = options.movement.find(n); it != options.movement.end()) movement_id = it->second;
-    if (movement_id.empty() && fap_rule(n)) movement_id = fap_rule(n)->movement;
     const std::string weighting_id = !options.weighting.empty() ? options.weighting
                                      : !s.weighting.empty()     ? s.weighting
                                                                 : kDefaultWeighting;
 
     // Weights: the weighting plugin's, 1 for a rigid body, the neck fall-off for the head.
-    std::vector<float> weights(s.domain.size(), 1.0f);
+    std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
+    weights.assign(s.domain.size(), 1.0f);
     if (is_head_rotation(n)) {
       weights = neck_falloff(model, s.domain);
     } else if (!is_rigid_body(model, s.domain)) {
@@ -189,6 +220,19 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       if (auto r = w->compute(in, weights); !r)
         return r.error().with_context(fmt::format("FAP {} {}: weighting {}", n, info.name, weighting_id));
     }
+  }
+  share_lip_corners(model, all_weights);
+
+  // Pass 2: each FAP's rule from its weighted domain.
+  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+    const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
+    if (!s.defined || s.domain.empty()) continue;
+    const FapInfo& info = fap_info(n);
+    const int fp_vertex = model.vertex_of(info.feature_point);
+    std::string movement_id = s.movement;
+    if (auto it = options.movement.find(n); it != options.movement.end()) movement_id = it->second;
+    if (movement_id.empty() && fap_rule(n)) movement_id = fap_rule(n)->movement;
+    std::vector<float> weights = all_weights[static_cast<std::size_t>(n)];
     if (n == 3) carry_lower_lip(model, s.domain, weights);
     // Bodies the FAP carries move with it in full.
     std::vector<int> domain = s.domain;
