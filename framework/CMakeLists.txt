@@ -21,11 +21,15 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/conformance/shipped_profiles.cpp.
 add_library(fae_framework SHARED
   src/animator.cpp
   src/builtin_sequence.cpp
+  src/calibration.cpp
+  src/calibration_field.cpp
+  src/calibration_targets.cpp
   src/conformance/conformance.cpp
   src/conformance/simple_checks.cpp
   ${CMAKE_BINARY_DIR}/generated/shipped_profiles.cpp
   src/error.cpp
   src/face_model.cpp
+  src/fdp.cpp
   src/fap_rules.cpp
   src/fap_decoder.cpp
   src/fap_source.cpp
@@ -68,6 +72,7 @@ add_library(fae_framework SHARED
   src/rule.cpp
   src/rule_generation.cpp
   src/semantics.cpp
+  src/texture_calibration.cpp
 )
 add_library(fae::framework ALIAS fae_framework)
 target_include_directories(fae_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,4 @@
-add_executable(fae main.cpp host.cpp cmd_plugins.cpp cmd_inspect.cpp cmd_decode.cpp cmd_model.cpp cmd_render.cpp cmd_conformance.cpp)
+add_executable(fae main.cpp host.cpp cmd_plugins.cpp cmd_inspect.cpp cmd_decode.cpp cmd_model.cpp cmd_render.cpp cmd_conformance.cpp cmd_fdp.cpp)
 target_link_libraries(fae PRIVATE fae::framework fae::render fae::sinks fae::builtins CLI11::CLI11)
 set_target_properties(fae PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(fae PRIVATE FAE_CORPUS_DIR_DEFAULT="${FAE_CORPUS_DIR}")

@@ -53,6 +53,7 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
 
     // The model and its rules.
     FaceModel model = take(load_model_source(o.model, diag), diag, host);
+    if (!o.fdp.empty()) model = take(calibrate_model(model, o.fdp, host), diag, host).model;
     RuleOptions rule_options;
     rule_options.weighting = o.weighting;
     const RuleSet rules = take(generate_rules(model, registry, rule_options, diag), diag, host);

@@ -1,10 +1,12 @@
 #pragma once
 // The `fae` subcommands, each in its own file; main.cpp parses the command line into these.
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fae/calibration.hpp"
+#include "fae/fdp.hpp"
 #include "host.hpp"
 
 namespace fae::cli {
@@ -20,11 +22,12 @@ int run_inspect(const HostOptions& host, const InspectOptions& options);
 
 struct DecodeOptions {
   std::string model = "builtin";
+  std::string fdp;              // calibrate the model to this FDP first (a file or target:NAME)
   std::string fap = "builtin";  // a FAP stream, or the built-in sequence
   std::string format;
   std::optional<double> fps;
   std::string output_dir = "fae-out";
-  std::string weighting;                   // for every FAP; empty: the model's, else fae_bounds
+  std::string weighting;  // for every FAP; empty: the model's, else fae_bounds
   std::vector<std::string> fits{"symmetry"};
   bool obj = true, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
   std::string view = "front";
@@ -74,5 +77,36 @@ struct ConformanceCommandOptions {
   bool failures_only = false;
 };
 int run_conformance_command(const HostOptions& host, const ConformanceCommandOptions& options);
+
+struct FdpExtractOptions {
+  std::string model = "builtin";
+  std::string target;      // a built-in calibration target instead of a model
+  int vertices = 2000;     // resolution of the target's head
+  int texture_size = 512;  // pixels of the target's texture picture written beside the FDP; 0: none
+  std::string output;
+};
+int run_fdp_extract(const HostOptions& host, const FdpExtractOptions& options);
+int run_fdp_targets(const HostOptions& host);
+
+// How `fae calibrate` and `fae decode --fdp` calibrate.
+struct CalibrateSettings {
+  std::vector<std::string> kernels;  // rbf_kernel ids coarse to fine; empty: kDefaultCalibrationKernels
+  int levels = 0;                    // > 0: at most this many levels
+  bool single_level = false;
+  bool texture = true;
+};
+struct CalibrateOptions {
+  std::string model = "builtin";
+  std::string fdp;
+  std::string output_dir;
+  CalibrateSettings settings;
+};
+int run_calibrate(const HostOptions& host, const CalibrateOptions& options);
+
+// An FDP file, or "target:NAME" (a built-in calibration target, fae/calibration_targets.hpp).
+Expected<Fdp> load_fdp_source(const std::string& spec);
+Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
+                                      const HostOptions& host, const CalibrateSettings& settings = {});
+std::string describe(const CalibrationReport& report);
 
 }  // namespace fae::cli

@@ -1,0 +1,79 @@
+#pragma once
+// The calibration block (FAE paper §3.2, docs/calibration.md): reshape a face model so that its
+// feature points land on those of an FDP. A displacement field D(x) = sum_j w_j phi(|x - x_j| /
+// rho) + p(x) (p linear: the global affine part), fitted multilevel at the model's feature
+// points x_j with D(x_j) = y_j - x_j, moves every vertex x to x + D(x); rigid parts (eyeballs,
+// teeth, ...) are translated as a whole by D at their pivot (or at the one transmitted feature
+// point they hold; turned and uniformly scaled onto two, so both land exactly) and never
+// distorted. Optionally the model gets texture coordinates: the FDP's
+// projection of the reshaped model, warped by a 2D RBF so the feature points land on the FDP's
+// texture coordinates (fae/texture_calibration.hpp). Model units; the frame of fae/mesh.hpp.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fae/error.hpp"
+#include "fae/face_model.hpp"
+#include "fae/fdp.hpp"
+#include "fae/rbf_kernel.hpp"
+#include "fae/registry.hpp"
+
+namespace fae {
+
+struct CalibrationOptions {
+  // Kernels coarse to fine by level (the last repeats); for a single level the first is used.
+  std::vector<std::shared_ptr<const RbfKernel>> kernels;
+  std::vector<std::string> kernel_ids;  // their plugin ids, for messages (set by use_kernels)
+  bool multilevel = true;               // false: one level through every transmitted point
+  int max_levels = 0;                   // > 0: at most this many levels
+  int coarsest_size = 4;                // points of level 0 (farthest-point thinning)
+  double support_factor = 3;            // rho_0 = support_factor * the fill distance of level 0
+  bool texture = true;                  // give the model texture coordinates when the FDP has them
+  // Largest allowed miss at a transmitted point, in head heights (the model's vertical extent).
+  double tolerance = 1e-6;
+};
+
+struct CalibrationReport {
+  double head_height = 0;          // of the input model, model units
+  int points = 0;                  // transmitted feature points used
+  int levels = 0;                  // levels of the geometry fit
+  std::vector<std::string> notes;  // fallbacks taken (constant polynomial, one level, ...), in order
+  double max_miss = 0;             // largest |new position - target| of a transmitted point, head heights
+  std::vector<std::string> rigid;  // one line per rigid part: how it was moved
+  int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees
+  Fapu fapu_before, fapu_after;
+  // Texture (when done).
+  bool textured = false;
+  int texture_levels = 0;
+  double texture_max_miss = 0;  // largest |uv - transmitted uv| of a feature point
+  int uv_folds = 0;             // faces the warp turned over in the texture plane
+};
+
+struct Calibration {
+  FaceModel model;  // the reshaped model: new positions, pivots, UVs; same topology and semantics
+  CalibrationReport report;
+};
+
+// The checks of an FDP against a model before any fit; errors name the feature point(s), the
+// FDP's file and line: no points; a feature point the model does not have; two transmitted
+// points that coincide, or two that are one vertex of the model; four or more transmitted points
+// all on one plane when the model's are not (the face would be flattened); a point far outside
+// the head (more than half a head height from where a similarity fit of the model's feature
+// points puts it).
+Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model);
+
+// Validates, fits and applies. Errors: validation's, an empty kernel list, a fit that fails (a
+// kernel whose system is singular for these points), a miss above the tolerance, a reshaped
+// model without valid FAPU.
+Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const CalibrationOptions& options);
+
+// Sets options.kernels (and kernel_ids) to the rbf_kernel plugins named, created from the
+// registry; errors name an unknown id.
+Expected<void> use_kernels(CalibrationOptions& options, const Registry& registry,
+                           std::span<const std::string> ids);
+
+// The model's vertical extent (largest minus smallest y of its vertices).
+double head_height(const Mesh& mesh);
+
+}  // namespace fae

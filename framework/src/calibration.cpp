@@ -1,0 +1,331 @@
+#include "fae/calibration.hpp"
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "calibration_field.hpp"
+#include "fae/rbf_interpolation.hpp"
+#include "fae/texture_calibration.hpp"
+
+namespace fae {
+namespace {
+
+using Matrix = Eigen::MatrixXd;
+
+std::string where(const Fdp& fdp, const FdpPoint& p) {
+  return p.line > 0 ? fmt::format("{}:{}", fdp.source, p.line) : fdp.source;
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z());
+}
+
+// Affine rank test: the smallest singular value of the centred points against the largest.
+bool on_one_plane(const Matrix& points) {
+  if (points.rows() < 4) return true;
+  const Matrix c = points.rowwise() - points.colwise().mean();
+  const Eigen::JacobiSVD<Matrix> svd(c);
+  const auto& s = svd.singularValues();
+  return s[0] <= 0 || s[2] <= 1e-6 * s[0];
+}
+
+// A similarity (scale, rotation, translation) taking the rows of `from` to those of `to` in the
+// least-squares sense; a translation when there are too few points or the fit is degenerate.
+Eigen::Matrix4d similarity(const Matrix& from, const Matrix& to, double& scale) {
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  scale = 1;
+  if (from.rows() >= 3) {
+    const Eigen::Matrix4d u = Eigen::umeyama(from.transpose(), to.transpose(), true);
+    const double det = u.topLeftCorner<3, 3>().determinant();
+    if (u.allFinite() && det > 0) {
+      scale = std::cbrt(det);
+      return u;
+    }
+  }
+  t.topRightCorner<3, 1>() = (to.colwise().mean() - from.colwise().mean()).transpose();
+  return t;
+}
+
+Eigen::Vector3d apply(const Eigen::Matrix4d& t, const Eigen::Vector3d& p) {
+  return t.topLeftCorner<3, 3>() * p + t.topRightCorner<3, 1>();
+}
+
+std::string kernel_list(const CalibrationOptions& o) {
+  if (o.kernel_ids.empty())
+    return fmt::format("{} kernel{}", o.kernels.size(), o.kernels.size() == 1 ? "" : "s");
+  return o.multilevel ? fmt::format("{}", fmt::join(o.kernel_ids, ", ")) : o.kernel_ids.front();
+}
+
+}  // namespace
+
+double head_height(const Mesh& mesh) {
+  if (mesh.V.rows() == 0) return 0;
+  return mesh.V.col(1).maxCoeff() - mesh.V.col(1).minCoeff();
+}
+
+Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
+  const std::string src = fdp.source.empty() ? std::string("FDP") : fdp.source;
+  if (fdp.points.empty()) return make_error(ErrorCode::parse, src + ": no feature points to calibrate to");
+  const double height = head_height(model.mesh);
+  if (!(height > 0) || !std::isfinite(height))
+    return make_error(ErrorCode::invalid_model,
+                      fmt::format("model {}: no vertical extent to measure", model.name));
+  const auto n = static_cast<Eigen::Index>(fdp.points.size());
+  Matrix x(n, 3), y(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FdpPoint& p = fdp.points[static_cast<std::size_t>(i)];
+    auto at = model.feature_point(p.id);
+    if (!at)
+      return make_error(ErrorCode::not_found,
+                        fmt::format("{}: feature point {}: the model {} has no vertex for it", where(fdp, p),
+                                    p.id.str(), model.name));
+    if (!p.position.allFinite())
+      return make_error(ErrorCode::out_of_range, fmt::format("{}: feature point {}: position is not finite",
+                                                             where(fdp, p), p.id.str()));
+    x.row(i) = at->transpose();
+    y.row(i) = p.position.transpose();
+  }
+  double scale = 1;
+  const Eigen::Matrix4d t = similarity(x, y, scale);
+  const double coincide = 1e-6 * height * scale;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const FdpPoint& a = fdp.points[static_cast<std::size_t>(i)];
+      const FdpPoint& b = fdp.points[static_cast<std::size_t>(j)];
+      if (model.vertex_of(a.id) == model.vertex_of(b.id))
+        return make_error(
+            ErrorCode::invalid_model,
+            fmt::format("{}: feature points {} and {} are one vertex ({}) of the model {}: they "
+                        "cannot move to two places",
+                        where(fdp, b), a.id.str(), b.id.str(), model.vertex_of(a.id), model.name));
+      const double d = (y.row(i) - y.row(j)).norm();
+      if (d <= coincide)
+        return make_error(
+            ErrorCode::out_of_range,
+            fmt::format("{}: feature points {} and {} (line {}) coincide: {} and {} are {:.3g} apart, "
+                        "expected distinct points (more than 1e-6 of the head's height, {:.3g})",
+                        where(fdp, b), b.id.str(), a.id.str(), a.line, vec(y.row(j)), vec(y.row(i)), d,
+                        coincide));
+    }
+  if (n >= 4 && on_one_plane(y) && !on_one_plane(x))
+    return make_error(
+        ErrorCode::out_of_range,
+        fmt::format("{}: all {} feature points lie on one plane while the model's do not: the "
+                    "calibration would flatten the face (expected 3D positions, not a picture's)",
+                    src, n));
+  // Far outside: a point much farther than half a head from where the others say it should be.
+  const double far = 0.5 * height * scale;
+  Eigen::Index worst = 0;
+  double worst_r = -1;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double r = (apply(t, x.row(i).transpose()) - y.row(i).transpose()).norm();
+    if (r > worst_r) worst_r = r, worst = i;
+  }
+  if (worst_r > far) {
+    // Judge it by a fit of the others, so it does not pull the similarity toward itself.
+    Matrix xo(n - 1, 3), yo(n - 1, 3);
+    for (Eigen::Index i = 0, k = 0; i < n; ++i)
+      if (i != worst) xo.row(k) = x.row(i), yo.row(k++) = y.row(i);
+    double s2 = 1;
+    const Eigen::Matrix4d t2 = n - 1 >= 1 ? similarity(xo, yo, s2) : t;
+    const double r2 = (apply(t2, x.row(worst).transpose()) - y.row(worst).transpose()).norm();
+    if (r2 > 0.5 * height * s2) {
+      const FdpPoint& p = fdp.points[static_cast<std::size_t>(worst)];
+      return make_error(
+          ErrorCode::out_of_range,
+          fmt::format("{}: feature point {} at {} is far outside the head: {:.4g} from where the "
+                      "other points put it, expected within half the head's height ({:.4g})",
+                      where(fdp, p), p.id.str(), vec(p.position), r2, 0.5 * height * s2));
+    }
+  }
+  return {};
+}
+
+Expected<void> use_kernels(CalibrationOptions& options, const Registry& registry,
+                           std::span<const std::string> ids) {
+  std::vector<std::shared_ptr<const RbfKernel>> out;
+  for (const std::string& id : ids) {
+    auto k = registry.create<RbfKernel>(id);
+    if (!k) return k.error().with_context("calibration kernel");
+    out.emplace_back(std::move(*k));
+  }
+  options.kernels = std::move(out);
+  options.kernel_ids.assign(ids.begin(), ids.end());
+  return {};
+}
+
+Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const CalibrationOptions& options) {
+  if (options.kernels.empty() || !options.kernels.front())
+    return make_error(ErrorCode::invalid_argument, "calibrate: no RBF kernel given");
+  if (auto v = validate_fdp(fdp, model); !v) return v.error();
+  const std::string src = fdp.source.empty() ? std::string("FDP") : fdp.source;
+  Calibration out;
+  CalibrationReport& report = out.report;
+  const double height = head_height(model.mesh);
+  report.head_height = height;
+  const auto n = static_cast<Eigen::Index>(fdp.points.size());
+  report.points = static_cast<int>(n);
+  Matrix x(n, 3), d(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FdpPoint& p = fdp.points[static_cast<std::size_t>(i)];
+    x.row(i) = model.feature_point(p.id)->transpose();
+    d.row(i) = p.position.transpose() - x.row(i);
+  }
+
+  MultilevelRbfOptions mo;
+  mo.kernels = options.multilevel ? options.kernels : std::vector{options.kernels.front()};
+  mo.max_levels = options.multilevel ? options.max_levels : 1;
+  mo.coarsest_size = std::max(1, options.coarsest_size);
+  mo.support_factor = options.support_factor;
+  mo.polynomial.polynomial_degree = 1;
+  mo.polynomial.allow_lower_degree = true;
+  const std::string context =
+      fmt::format("calibrating {} to {} ({} points, {} {})", model.name, src, n,
+                  options.multilevel ? "multilevel" : "single level", kernel_list(options));
+  auto field = calibration::fit_field(x, d, mo);
+  if (!field) return field.error().with_context(context);
+  report.levels = field->levels();
+  report.notes = field->notes;
+
+  // Every vertex, then the pivots.
+  const Matrix vertices = model.mesh.V;
+  auto moved = field->evaluate(vertices);
+  if (!moved) return moved.error().with_context(context);
+  out.model = model;
+  FaceModel& m = out.model;
+  m.mesh.V += *moved;
+  m.mesh.N.resize(0, 3);  // stale; the renderer and the sinks compute normals
+  if (!fdp.name.empty()) m.name = model.name + "-" + fdp.name;
+
+  auto displacement_at = [&](const Eigen::Vector3d& p) -> Expected<Eigen::Vector3d> {
+    Matrix q(1, 3);
+    q.row(0) = p.transpose();
+    auto r = field->evaluate(q);
+    if (!r) return r.error();
+    return Eigen::Vector3d(r->row(0).transpose());
+  };
+
+  // Rigid parts: one translation each.
+  for (RigidPart& part : m.rigid_parts) {
+    if (!part.rigid) {
+      auto dp = displacement_at(part.pivot);
+      if (!dp) return dp.error().with_context(context);
+      part.pivot += *dp;
+      report.rigid.push_back(
+          fmt::format("{}: not rigid, deformed with the skin; pivot moved by {}", part.name, vec(*dp)));
+      continue;
+    }
+    std::vector<char> in(static_cast<std::size_t>(m.mesh.V.rows()), 0);
+    for (int v : part.vertices) in[static_cast<std::size_t>(v)] = 1;
+    // The transmitted feature points the part holds.
+    std::vector<std::string> anchors;
+    std::vector<Eigen::Vector3d> from, to;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int v = model.vertex_of(fdp.points[static_cast<std::size_t>(i)].id);
+      if (v >= 0 && in[static_cast<std::size_t>(v)]) {
+        anchors.push_back(fdp.points[static_cast<std::size_t>(i)].id.str());
+        from.emplace_back(x.row(i).transpose());
+        to.emplace_back(fdp.points[static_cast<std::size_t>(i)].position);
+      }
+    }
+    // p -> scale * R * (p - a) + b: a translation for none or one point; for two, the turn
+    // and uniform scale taking one segment onto the other; for more, the least-squares
+    // similarity (exact when the points allow it).
+    Eigen::Matrix3d rs = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d a = part.pivot, b = part.pivot;
+    std::string how;
+    if (anchors.empty()) {
+      auto dp = displacement_at(part.pivot);
+      if (!dp) return dp.error().with_context(context);
+      b = part.pivot + *dp;
+      how = "translated by the displacement at its pivot";
+    } else if (anchors.size() == 1) {
+      a = from[0];
+      b = to[0];
+      how = "translated by the displacement of " + anchors[0];
+    } else if (anchors.size() == 2) {
+      const Eigen::Vector3d u = from[1] - from[0], w = to[1] - to[0];
+      a = from[0];
+      b = to[0];
+      if (u.norm() > 0 && w.norm() > 0)
+        rs = (w.norm() / u.norm()) * Eigen::Quaterniond::FromTwoVectors(u, w).toRotationMatrix();
+      how = fmt::format("turned and scaled by {:.6g} onto {}", w.norm() / std::max(u.norm(), 1e-300),
+                        fmt::join(anchors, ", "));
+    } else {
+      Matrix f(static_cast<Eigen::Index>(from.size()), 3), g(f.rows(), 3);
+      for (Eigen::Index i = 0; i < f.rows(); ++i) {
+        f.row(i) = from[static_cast<std::size_t>(i)].transpose();
+        g.row(i) = to[static_cast<std::size_t>(i)].transpose();
+      }
+      double sc = 1;
+      const Eigen::Matrix4d tr = similarity(f, g, sc);
+      rs = tr.topLeftCorner<3, 3>();
+      a = Eigen::Vector3d::Zero();
+      b = tr.topRightCorner<3, 1>();
+      how = fmt::format("moved by the similarity (scale {:.6g}) that best fits {}", sc,
+                        fmt::join(anchors, ", "));
+    }
+    for (int v : part.vertices)
+      m.mesh.V.row(v) = (rs * (model.mesh.V.row(v).transpose() - a) + b).transpose();
+    part.pivot = rs * (part.pivot - a) + b;
+    report.rigid.push_back(fmt::format("{}: {}, {} vertices", part.name, how, part.vertices.size()));
+  }
+  // Pivots kept in FAP parameters (the jaw's).
+  for (FapSemantics& s : m.fap) {
+    auto px = s.params.find("pivot_x"), py = s.params.find("pivot_y"), pz = s.params.find("pivot_z");
+    if (px == s.params.end() || py == s.params.end() || pz == s.params.end()) continue;
+    const Eigen::Vector3d p(px->second, py->second, pz->second);
+    auto dp = displacement_at(p);
+    if (!dp) return dp.error().with_context(context);
+    px->second = p.x() + dp->x();
+    py->second = p.y() + dp->y();
+    pz->second = p.z() + dp->z();
+  }
+  if (!m.mesh.V.allFinite())
+    return make_error(ErrorCode::numerical, context + ": a reshaped vertex is not finite");
+
+  // Exact at every transmitted point.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const FdpPoint& p = fdp.points[static_cast<std::size_t>(i)];
+    const double miss = (m.mesh.V.row(model.vertex_of(p.id)).transpose() - p.position).norm() / height;
+    report.max_miss = std::max(report.max_miss, miss);
+    if (miss > options.tolerance)
+      return make_error(
+          ErrorCode::numerical,
+          fmt::format(
+              "{}: feature point {} misses its target by {:.3g} head heights (expected at "
+              "most {:.3g}){}",
+              where(fdp, p), p.id.str(), miss, options.tolerance,
+              report.notes.empty() ? std::string() : fmt::format("; {}", fmt::join(report.notes, "; "))));
+  }
+  // Faces turned over.
+  for (Eigen::Index f = 0; f < m.mesh.F.rows(); ++f) {
+    auto normal = [&](const MatrixX3d& v) {
+      const Eigen::Vector3d a = v.row(m.mesh.F(f, 0)), b = v.row(m.mesh.F(f, 1)), c = v.row(m.mesh.F(f, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    if (normal(model.mesh.V).dot(normal(m.mesh.V)) < 0) ++report.inverted_faces;
+  }
+  if (auto f = model.fapu()) report.fapu_before = *f;
+  auto fapu = m.fapu();
+  if (!fapu) return fapu.error().with_context(context + ": the reshaped model's FAPU");
+  report.fapu_after = *fapu;
+
+  if (options.texture && fdp.has_texture()) {
+    MultilevelRbfOptions to = mo;
+    auto tex = calibrate_texture(m, fdp, to);
+    if (!tex) return tex.error().with_context(context + ": texture");
+    m.mesh.UV = std::move(tex->uv);
+    report.textured = true;
+    report.texture_levels = tex->levels;
+    report.texture_max_miss = tex->max_miss;
+    report.uv_folds = tex->folds;
+    for (auto& note : tex->notes) report.notes.push_back("texture: " + note);
+  }
+  return out;
+}
+
+}  // namespace fae
