@@ -21,8 +21,13 @@ std::vector<Param> params() {
   for (const std::string& name : conformance_profiles()) {
     auto profile = load_conformance_profile(name);
     if (!profile) continue;
-    for (const auto& c : profile->cases)
+    for (const auto& c : profile->cases) {
+      if (name == "calibration") {  // the weighting matters only to its Simple cases: the profile's
+        out.push_back({name, c.id, profile->weighting});
+        continue;
+      }
       for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"}) out.push_back({name, c.id, w});
+    }
   }
   return out;
 }
@@ -44,7 +49,8 @@ TEST_P(Conformance, CasePasses) {
   options.weightings = {p.weighting};
   options.corpus_dir = testing::corpus_dir();
   auto report = run_conformance(registry, *profile, options, [](const ConformanceLine& l) {
-    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(), l.figure.c_str());
+    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(),
+                l.figure.c_str());
   });
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->lines.empty());

@@ -25,6 +25,7 @@ add_library(fae_framework SHARED
   src/calibration_field.cpp
   src/calibration_targets.cpp
   src/conformance/conformance.cpp
+  src/conformance/calibration_checks.cpp
   src/conformance/simple_checks.cpp
   ${CMAKE_BINARY_DIR}/generated/shipped_profiles.cpp
   src/error.cpp

@@ -107,6 +107,7 @@ Expected<Fdp> parse_fdp(std::string_view text, const std::string& source,
         if (!value.IsScalar()) return at(source, value, "name: expected text");
         fdp.name = value.Scalar();
       } else if (key == "feature_points") {
+        if (value.IsNull()) continue;  // none: validate_fdp says so
         if (!value.IsMap()) return at(source, value, "feature_points: expected a map '2.1: [x, y, z]'");
         std::map<FeaturePointId, int> seen;
         for (const auto& p : value) {

@@ -8,6 +8,7 @@
 #include "fae/animator.hpp"
 #include "fae/conformance.hpp"
 #include "fae/face_model.hpp"
+#include "fae/fdp.hpp"
 #include "fae/rule_generation.hpp"
 
 namespace fae::conformance {
@@ -19,7 +20,7 @@ struct Subject {
   RuleSet rules;
   std::unique_ptr<Animator> animator;
   Fapu fapu;
-  std::vector<float> neutral;                          // 3 floats a vertex
+  std::vector<float> neutral;  // 3 floats a vertex
   std::vector<std::array<int, 2>> edges;
   std::vector<double> edge_length;                     // neutral
   std::vector<std::vector<int>> face_neighbours;       // faces sharing an edge
@@ -32,10 +33,10 @@ struct Subject {
 // What the sound-face checks found on one frame.
 struct Soundness {
   bool finite = true;
-  int folds = 0;             // faces folded over their neighbours (and not at neutral)
-  double lid_depth = 0;      // deepest lid vertex inside an eyeball, of its radius
-  double lip_crossing = 0;   // how far an upper inner lip point went below its lower one, of MNS0
-  double strain = 0;         // largest |edge length / neutral length - 1|
+  int folds = 0;            // faces folded over their neighbours (and not at neutral)
+  double lid_depth = 0;     // deepest lid vertex inside an eyeball, of its radius
+  double lip_crossing = 0;  // how far an upper inner lip point went below its lower one, of MNS0
+  double strain = 0;        // largest |edge length / neutral length - 1|
 };
 
 class Runner {
@@ -61,11 +62,28 @@ class Runner {
   Expected<void> viseme_blend(const ConformanceCase& c);
   Expected<void> expression_blend(const ConformanceCase& c);
 
+  // The Calibration profile's checks (calibration_checks.cpp); false when c is not one of them.
+  Expected<bool> run_calibration(const ConformanceCase& c);
+  Expected<void> calibration_exact(const ConformanceCase& c);
+  Expected<void> calibration_subsets(const ConformanceCase& c);
+  Expected<void> calibration_inversion(const ConformanceCase& c);
+  Expected<void> calibration_distortion(const ConformanceCase& c);
+  Expected<void> calibration_rigid(const ConformanceCase& c);
+  Expected<void> calibration_texture(const ConformanceCase& c);
+  Expected<void> calibration_simple(const ConformanceCase& c);
+  Expected<void> calibration_degenerate(const ConformanceCase& c);
+  std::vector<std::vector<std::string>> kernel_sets() const;
+
   const Registry& registry_;
   const ConformanceProfile& profile_;
   const ConformanceOptions& options_;
   std::function<void(ConformanceLine)> emit_;
   std::map<std::string, std::unique_ptr<Subject>> subjects_;
+  // Models made by a check (calibrated ones), by spec: subject() takes them before loading, and
+  // models() returns model_override_ when it is set.
+  std::map<std::string, FaceModel> prepared_;
+  std::vector<std::string> model_override_;
+  std::map<std::string, Fdp> targets_;  // built-in calibration targets made so far, by name
 };
 
 Soundness soundness(const Subject& s, std::span<const float> positions, const FapValues& values);

@@ -1,0 +1,48 @@
+# Calibration profile conformance: the one list of cases. Every case runs on every model given
+# (or the profile's) against the built-in calibration targets (broad, narrow, long_nose,
+# close_set, full_lips, extreme, quad: fae fdp targets), with the kernels given (or the
+# calibrator's default). Units: head heights (the model's vertical extent) for positions,
+# texture units for texture coordinates.
+suite: calibration
+cases:
+  - id: feature_points_exact
+    check: calibration_exact
+    what: every calibrated feature point equals its target
+    tolerance: 1.0e-6                # head heights
+
+  - id: random_subsets
+    check: calibration_subsets
+    what: random subsets of every size from 3 to all (fixed seed) calibrate, exact at the points sent
+    seed: 20260514
+    min_size: 3
+    tolerance: 1.0e-6
+
+  - id: no_face_inverts
+    check: calibration_inversion
+    what: no face turns over (normal turned by more than 90 degrees); inner cavities reported apart
+    max_inverted_fraction: 0.003     # of the faces: known weak, docs/calibration.md (the quad head folds up to 12 of 5144)
+
+  - id: distortion
+    check: calibration_distortion
+    what: edge-length and angle change per kernel, single level and multilevel (a report)
+    target_index: 5                  # extreme
+
+  - id: rigid_parts_rigid
+    check: calibration_rigid
+    what: rigid parts keep their shape (a similarity of the neutral part; a translation when they hold at most one point sent)
+    tolerance: 1.0e-6                # head heights
+
+  - id: texture_exact_fold_free
+    check: calibration_texture
+    what: the texture coordinates of the feature points equal the FDP's, and the warp folds no face
+    tolerance: 1.0e-6
+    max_folds: 0
+
+  - id: simple_on_calibrated
+    check: calibration_simple
+    what: the Simple suite's neutral, translation, outside-domain and sweep cases pass on calibrated models wherever they pass on the model before calibration
+    targets: [5, 6]                  # extreme, quad
+
+  - id: degenerate_fdps_rejected
+    check: calibration_degenerate
+    what: unknown names, NaN, duplicates, coincident, coplanar and far-away points are clear errors

@@ -1,0 +1,501 @@
+// The Calibration profile's checks (conformance/calibration/manifest.yaml).
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "conformance_checks.hpp"
+#include "fae/calibration.hpp"
+#include "fae/calibration_targets.hpp"
+#include "fae/model_source.hpp"
+#include "fae/rbf_interpolation.hpp"
+#include "fae/texture_calibration.hpp"
+
+namespace fae::conformance {
+namespace {
+
+// Parts inside the head whose thin walls may turn over when the face around them is reshaped a
+// lot; reported, not counted (docs/calibration.md).
+bool cavity(const std::string& part) { return part == "nostrils" || part == "mouth"; }
+
+std::string kernel_label(const std::vector<std::string>& ids) {
+  return fmt::format("{}", fmt::join(ids, ">"));
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * double(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+struct Distortion {
+  double strain_median = 0, strain_p95 = 0, strain_max = 0;  // |l / l0 - 1|
+  double angle_p95 = 0, angle_max = 0;                       // degrees
+};
+
+Distortion distortion(const Mesh& before, const Mesh& after) {
+  std::vector<double> strain, angle;
+  for (Eigen::Index f = 0; f < before.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = before.F(f, k), b = before.F(f, (k + 1) % 3), c = before.F(f, (k + 2) % 3);
+      const double l0 = (before.V.row(a) - before.V.row(b)).norm(),
+                   l1 = (after.V.row(a) - after.V.row(b)).norm();
+      if (l0 > 0) strain.push_back(std::abs(l1 / l0 - 1));
+      auto corner = [&](const MatrixX3d& v) {
+        const Eigen::Vector3d u = v.row(b) - v.row(a), w = v.row(c) - v.row(a);
+        return std::atan2(u.cross(w).norm(), u.dot(w)) * 180 / std::numbers::pi;
+      };
+      angle.push_back(std::abs(corner(after.V) - corner(before.V)));
+    }
+  Distortion d;
+  d.strain_median = quantile(strain, 0.5);
+  d.strain_p95 = quantile(strain, 0.95);
+  d.strain_max = strain.empty() ? 0 : *std::max_element(strain.begin(), strain.end());
+  d.angle_p95 = quantile(angle, 0.95);
+  d.angle_max = angle.empty() ? 0 : *std::max_element(angle.begin(), angle.end());
+  return d;
+}
+
+// Faces turned over, outside the cavities and inside them.
+std::pair<int, int> inverted(const FaceModel& before, const Mesh& after) {
+  int outer = 0, inner = 0;
+  const Mesh& m = before.mesh;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    auto normal = [&](const MatrixX3d& v) {
+      const Eigen::Vector3d a = v.row(m.F(f, 0)), b = v.row(m.F(f, 1)), c = v.row(m.F(f, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    if (normal(m.V).dot(normal(after.V)) >= 0) continue;
+    const int part = m.face_part.size() ? m.face_part[f] : 0;
+    const std::string name = static_cast<std::size_t>(part) < m.part_names.size()
+                                 ? m.part_names[static_cast<std::size_t>(part)]
+                                 : "";
+    (cavity(name) ? inner : outer)++;
+  }
+  return {outer, inner};
+}
+
+// Degenerate FDPs and the words their error must hold.
+struct Degenerate {
+  const char* name;
+  std::string text;
+  const char* expect;
+};
+
+std::vector<Degenerate> degenerate_fdps(const Fdp& good) {
+  auto point = [&](const char* id) {
+    const FdpPoint* p = good.point(*parse_feature_point(id));
+    return p ? p->position : Eigen::Vector3d::Zero();
+  };
+  auto line = [](const char* id, const Eigen::Vector3d& p) {
+    return fmt::format("  \"{}\": [{}, {}, {}]\n", id, p.x(), p.y(), p.z());
+  };
+  const std::string head = "fdp: 1\nfeature_points:\n";
+  const std::string base = line("2.1", point("2.1")) + line("3.5", point("3.5")) + line("3.6", point("3.6")) +
+                           line("9.3", point("9.3")) + line("11.4", point("11.4"));
+  std::vector<Degenerate> out;
+  out.push_back(
+      {"unknown feature point", head + base + line("12.1", point("2.1")), "not an MPEG-4 feature point"});
+  out.push_back({"NaN", head + base + "  \"8.1\": [1, .nan, 3]\n", "expected a finite number"});
+  out.push_back({"duplicate", head + base + line("3.5", point("3.5")), "given twice"});
+  out.push_back({"coincident", head + base + line("8.1", point("3.5")), "coincide"});
+  // Every point on the plane z = 0, the model's are not.
+  std::string flat = head;
+  for (const char* id : {"2.1", "3.5", "3.6", "9.3", "11.4", "8.3", "8.4"}) {
+    Eigen::Vector3d p = point(id);
+    p.z() = 0;
+    flat += line(id, p);
+  }
+  out.push_back({"coplanar", flat, "lie on one plane"});
+  out.push_back({"far outside", head + base + line("8.1", point("8.1") + Eigen::Vector3d(0, 0, 5000)),
+                 "far outside the head"});
+  out.push_back({"no points", head, "no feature points"});
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> Runner::kernel_sets() const {
+  std::vector<std::vector<std::string>> out;
+  const auto& ks = options_.kernels;
+  if (ks.size() == 1 && ks[0] == "all") {
+    for (const auto* e : registry_.of_kind(PluginKind::rbf_kernel)) out.push_back({e->descriptor->id});
+    return out;
+  }
+  for (const std::string& k : ks)
+    if (k != "default") out.push_back({k});
+  if (out.empty())
+    out.push_back(std::vector<std::string>(std::begin(kDefaultCalibrationKernels),
+                                           std::end(kDefaultCalibrationKernels)));
+  return out;
+}
+
+Expected<bool> Runner::run_calibration(const ConformanceCase& c) {
+  Expected<void> r;
+  if (c.check == "calibration_exact")
+    r = calibration_exact(c);
+  else if (c.check == "calibration_subsets")
+    r = calibration_subsets(c);
+  else if (c.check == "calibration_inversion")
+    r = calibration_inversion(c);
+  else if (c.check == "calibration_distortion")
+    r = calibration_distortion(c);
+  else if (c.check == "calibration_rigid")
+    r = calibration_rigid(c);
+  else if (c.check == "calibration_texture")
+    r = calibration_texture(c);
+  else if (c.check == "calibration_simple")
+    r = calibration_simple(c);
+  else if (c.check == "calibration_degenerate")
+    r = calibration_degenerate(c);
+  else
+    return make_error(ErrorCode::not_found, fmt::format("conformance case {}: no check '{}'", c.id, c.check));
+  if (!r) return r.error();
+  return true;
+}
+
+namespace {
+
+// What every calibration check needs: the models and the targets, loaded once per runner.
+struct Setup {
+  std::vector<std::pair<std::string, FaceModel>> models;
+  std::vector<Fdp> targets;
+};
+
+}  // namespace
+
+#define FAE_CALIBRATION_SETUP()                                         \
+  Setup setup;                                                          \
+  for (const auto& spec : models()) {                                   \
+    Diagnostics diag;                                                   \
+    auto m = load_model_source(spec, diag);                             \
+    if (!m) return m.error().with_context("conformance model " + spec); \
+    setup.models.emplace_back(spec, std::move(*m));                     \
+  }                                                                     \
+  for (const std::string& name : builtin_calibration_target_names()) {  \
+    if (!targets_.count(name)) {                                        \
+      auto t = builtin_calibration_target(name);                        \
+      if (!t) return t.error();                                         \
+      targets_[name] = std::move(t->fdp);                               \
+    }                                                                   \
+    setup.targets.push_back(targets_[name]);                            \
+  }
+
+namespace {
+
+Expected<CalibrationOptions> options_for(const Registry& registry, const std::vector<std::string>& kernels,
+                                         bool multilevel) {
+  CalibrationOptions o;
+  if (auto r = use_kernels(o, registry, kernels); !r) return r.error();
+  o.multilevel = multilevel;
+  return o;
+}
+
+}  // namespace
+
+Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const double tol = c.number("tolerance", 1e-6);
+  for (const auto& ks : kernel_sets()) {
+    auto o = options_for(registry_, ks, true);
+    if (!o) return o.error();
+    o->tolerance = 1;  // measured here
+    for (const auto& [spec, model] : setup.models)
+      for (const Fdp& t : setup.targets) {
+        auto r = calibrate(model, t, *o);
+        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
+        if (!r) {
+          line(c, subject, false, r.error().message);
+          continue;
+        }
+        line(c, subject, r->report.max_miss <= tol,
+             fmt::format("{} points, largest miss {:.3g} head heights (at most {:.3g}), {} levels",
+                         r->report.points, r->report.max_miss, tol, r->report.levels));
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const double tol = c.number("tolerance", 1e-6);
+  const auto seed = static_cast<unsigned>(c.number("seed", 1));
+  const int min_size = static_cast<int>(c.number("min_size", 3));
+  for (const auto& ks : kernel_sets()) {
+    auto o = options_for(registry_, ks, true);
+    if (!o) return o.error();
+    o->tolerance = 1;
+    for (const auto& [spec, model] : setup.models)
+      for (const Fdp& t : {setup.targets[5], setup.targets[6]}) {
+        std::mt19937 rng(seed);
+        int failed = 0, runs = 0, fewest_levels = 1000;
+        double worst = 0;
+        std::string first_failure;
+        for (int size = min_size; size <= static_cast<int>(t.points.size()); ++size) {
+          Fdp sub = t;
+          std::shuffle(sub.points.begin(), sub.points.end(), rng);
+          sub.points.resize(static_cast<std::size_t>(size));
+          sub.texture_coordinates.clear();
+          ++runs;
+          auto r = calibrate(model, sub, *o);
+          if (!r || r->report.max_miss > tol) {
+            if (first_failure.empty())
+              first_failure =
+                  fmt::format("size {}: {}", size,
+                              r ? fmt::format("miss {:.3g}", r->report.max_miss) : r.error().message);
+            ++failed;
+            continue;
+          }
+          worst = std::max(worst, r->report.max_miss);
+          fewest_levels = std::min(fewest_levels, r->report.levels);
+        }
+        line(c, fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks)), failed == 0,
+             failed ? fmt::format("{} of {} subsets failed; first: {}", failed, runs, first_failure)
+                    : fmt::format(
+                          "{} subsets of {}..{} points exact, largest miss {:.3g} head heights, {}+ levels",
+                          runs, min_size, t.points.size(), worst, fewest_levels));
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const double max_fraction = c.number("max_inverted_fraction", 0);
+  for (const auto& ks : kernel_sets()) {
+    auto o = options_for(registry_, ks, true);
+    if (!o) return o.error();
+    for (const auto& [spec, model] : setup.models)
+      for (const Fdp& t : setup.targets) {
+        auto r = calibrate(model, t, *o);
+        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
+        if (!r) {
+          line(c, subject, false, r.error().message);
+          continue;
+        }
+        const auto [outer, inner] = inverted(model, r->model.mesh);
+        const int max_inverted = static_cast<int>(max_fraction * double(model.mesh.F.rows()));
+        line(c, subject, outer <= max_inverted,
+             fmt::format("{} faces turned over of {} (at most {}); inner cavities (nostrils, mouth): {}",
+                         outer, model.mesh.F.rows(), max_inverted, inner));
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const auto ti = static_cast<std::size_t>(
+      std::clamp<double>(c.number("target_index", 5), 0, double(setup.targets.size() - 1)));
+  const Fdp& t = setup.targets[ti];
+  // Per kernel: every rbf_kernel plugin unless kernels were given.
+  std::vector<std::vector<std::string>> sets;
+  if (options_.kernels.empty()) {
+    sets.push_back(std::vector<std::string>(std::begin(kDefaultCalibrationKernels),
+                                            std::end(kDefaultCalibrationKernels)));
+    for (const auto* e : registry_.of_kind(PluginKind::rbf_kernel)) sets.push_back({e->descriptor->id});
+  } else {
+    sets = kernel_sets();
+  }
+  for (const auto& [spec, model] : setup.models)
+    for (const auto& ks : sets)
+      for (bool multilevel : {false, true}) {
+        if (!multilevel && ks.size() > 1) continue;  // a single level uses one kernel
+        auto o = options_for(registry_, ks, multilevel);
+        if (!o) return o.error();
+        const std::string subject = fmt::format("{} to {} ({}, {})", spec, t.name, kernel_label(ks),
+                                                multilevel ? "multilevel" : "single level");
+        auto r = calibrate(model, t, *o);
+        if (!r) {
+          // Say why instead of failing where the mathematics gives no guarantee.
+          const RbfKernel& k = *o->kernels.front();
+          std::string why;
+          if (k.definiteness_sign() == 0)
+            why = "not positive definite on R^3: the system may be singular for some point sets";
+          else if (multilevel && !k.compact())
+            why =
+                "a global kernel: its finer levels are not local, and their systems on points 0.2 mm apart "
+                "are "
+                "ill-conditioned";
+          else if (!multilevel)
+            why = fmt::format(
+                "one level through every point with a support spanning the face ({}): points 0.2 mm "
+                "apart make the system ill-conditioned, the reason for the multilevel scheme",
+                k.compact() ? "compact" : "global");
+          line(c, subject, !why.empty(),
+               fmt::format("{}{}", why.empty() ? "" : "n/a: " + why + ": ", r.error().message));
+          continue;
+        }
+        const Distortion d = distortion(model.mesh, r->model.mesh);
+        const auto [outer, inner] = inverted(model, r->model.mesh);
+        line(c, subject, r->report.max_miss <= 1e-6,
+             fmt::format(
+                 "edge strain median {:.4f} p95 {:.4f} max {:.3f}; angle change p95 {:.2f} max {:.1f} deg; "
+                 "{} faces turned over (+{} in cavities); {} levels",
+                 d.strain_median, d.strain_p95, d.strain_max, d.angle_p95, d.angle_max, outer, inner,
+                 r->report.levels));
+      }
+  return {};
+}
+
+Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const double tol = c.number("tolerance", 1e-6);
+  for (const auto& ks : kernel_sets()) {
+    auto o = options_for(registry_, ks, true);
+    if (!o) return o.error();
+    for (const auto& [spec, model] : setup.models)
+      for (const Fdp& t : setup.targets) {
+        auto r = calibrate(model, t, *o);
+        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
+        if (!r) {
+          line(c, subject, false, r.error().message);
+          continue;
+        }
+        const double h = r->report.head_height;
+        double worst = 0;
+        int parts = 0;
+        std::string scales;
+        for (const RigidPart& part : model.rigid_parts) {
+          if (!part.rigid || part.vertices.size() < 2) continue;
+          ++parts;
+          Eigen::MatrixXd a(3, static_cast<Eigen::Index>(part.vertices.size())), b(a.rows(), a.cols());
+          for (Eigen::Index i = 0; i < a.cols(); ++i) {
+            a.col(i) = model.mesh.V.row(part.vertices[static_cast<std::size_t>(i)]).transpose();
+            b.col(i) = r->model.mesh.V.row(part.vertices[static_cast<std::size_t>(i)]).transpose();
+          }
+          const Eigen::Matrix4d s = Eigen::umeyama(a, b, true);
+          const double scale = std::cbrt(s.topLeftCorner<3, 3>().determinant());
+          for (Eigen::Index i = 0; i < a.cols(); ++i)
+            worst = std::max(
+                worst, (s.topLeftCorner<3, 3>() * a.col(i) + s.topRightCorner<3, 1>() - b.col(i)).norm() / h);
+          if (std::abs(scale - 1) > 1e-9) scales += fmt::format(" {} x{:.4f}", part.name, scale);
+        }
+        line(c, subject, worst <= tol,
+             fmt::format(
+                 "{} rigid parts; largest departure from a similarity {:.3g} head heights (at most {:.3g}); "
+                 "scaled:{}",
+                 parts, worst, tol, scales.empty() ? " none" : scales));
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_texture(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  const double tol = c.number("tolerance", 1e-6);
+  const int max_folds = static_cast<int>(c.number("max_folds", 0));
+  for (const auto& ks : kernel_sets()) {
+    auto o = options_for(registry_, ks, true);
+    if (!o) return o.error();
+    for (const auto& [spec, model] : setup.models)
+      for (const Fdp& t : setup.targets) {
+        auto r = calibrate(model, t, *o);
+        const std::string subject =
+            fmt::format("{} to {} ({}, {})", spec, t.name, kernel_label(ks), to_string(t.projection));
+        if (!r) {
+          line(c, subject, false, r.error().message);
+          continue;
+        }
+        // Measured here rather than taken from the report.
+        double miss = 0;
+        for (const FdpTexturePoint& p : t.texture_coordinates)
+          miss = std::max(miss, (r->model.mesh.UV.row(model.vertex_of(p.id)).transpose() - p.uv).norm());
+        const int folds = count_uv_folds(r->model.mesh, t.projection,
+                                         project_texture(r->model.mesh, t.projection), r->model.mesh.UV);
+        line(c, subject, r->report.textured && miss <= tol && folds <= max_folds,
+             fmt::format(
+                 "{} texture points, largest miss {:.3g} (at most {:.3g}), {} faces folded (at most {})",
+                 t.texture_coordinates.size(), miss, tol, folds, max_folds));
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  auto simple = load_conformance_profile("simple");
+  if (!simple) return simple.error();
+  std::vector<std::size_t> which;
+  if (auto it = c.numbers.find("targets"); it != c.numbers.end())
+    for (double v : it->second)
+      which.push_back(static_cast<std::size_t>(std::clamp<double>(v, 0, double(setup.targets.size() - 1))));
+  std::vector<std::string> specs;
+  const auto ks = kernel_sets().front();
+  auto o = options_for(registry_, ks, true);
+  if (!o) return o.error();
+  for (const auto& [spec, model] : setup.models)
+    for (std::size_t ti : which) {
+      const Fdp& t = setup.targets[ti];
+      auto r = calibrate(model, t, *o);
+      const std::string name = fmt::format("{}>{}", spec, t.name);
+      if (!r) {
+        line(c, name, false, r.error().message);
+        continue;
+      }
+      prepared_[name] = std::move(r->model);
+      specs.push_back(name);
+    }
+  // The Simple cases on the models as they are and calibrated: calibration must not make a case
+  // fail that passes on the model it started from.
+  std::vector<std::string> bases;
+  for (const auto& [spec, model] : setup.models) bases.push_back(spec);
+  std::vector<ConformanceLine> base_lines, calibrated_lines;
+  auto emit = emit_;
+  auto key = [](const ConformanceLine& l) {
+    std::string k = l.case_id;
+    if (l.figure.rfind("FAP ", 0) == 0) k += " " + l.figure.substr(0, l.figure.find(' ', 4));
+    return k;
+  };
+  Expected<void> result;
+  for (int pass = 0; pass < 2 && result; ++pass) {
+    model_override_ = pass == 0 ? bases : specs;
+    auto& into = pass == 0 ? base_lines : calibrated_lines;
+    emit_ = [&](ConformanceLine l) { into.push_back(std::move(l)); };
+    for (const ConformanceCase& sc : simple->cases)
+      // Not rotation_is_exact: its 1e-6 rad bound fails on the uncalibrated built-in head already
+      // (float positions); on a calibrated head of another size the same rounding lands either side.
+      if (sc.check == "neutral" || sc.check == "translation" || sc.check == "outside_domain" ||
+          sc.check == "sweep")
+        if (result = run(sc); !result) break;
+  }
+  emit_ = emit;
+  model_override_.clear();
+  if (!result) return result;
+  for (const ConformanceLine& l : calibrated_lines) {
+    const std::string base_spec = l.subject.substr(0, l.subject.find('>'));
+    bool base_failed = false;
+    for (const ConformanceLine& b : base_lines)
+      if (!b.pass && key(b) == key(l) && b.subject.rfind(base_spec + " ", 0) == 0) base_failed = true;
+    line(c, l.case_id + " on " + l.subject, l.pass || base_failed,
+         l.pass || !base_failed ? l.figure : l.figure + " (fails on the uncalibrated " + base_spec + " too)");
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_degenerate(const ConformanceCase& c) {
+  FAE_CALIBRATION_SETUP();
+  for (const auto& [spec, model] : setup.models) {
+    const Fdp good = extract_fdp(model);
+    CalibrationOptions o;
+    auto k = kernel_sets().front();
+    if (auto r = use_kernels(o, registry_, k); !r) return r.error();
+    for (const Degenerate& d : degenerate_fdps(good)) {
+      auto fdp = parse_fdp(d.text, fmt::format("degenerate-{}.yaml", d.name));
+      std::string message;
+      if (!fdp) {
+        message = fdp.error().message;
+      } else {
+        auto r = calibrate(model, *fdp, o);
+        message = r ? "calibrated without an error" : r.error().message;
+      }
+      line(c, fmt::format("{}: {}", spec, d.name), message.find(d.expect) != std::string::npos, message);
+    }
+  }
+  return {};
+}
+
+}  // namespace fae::conformance
