@@ -1,7 +1,7 @@
 #pragma once
 // The `fae` subcommands, each in its own file; main.cpp parses the command line into these.
-#include <cstdint>
 #include <optional>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,12 +22,12 @@ int run_inspect(const HostOptions& host, const InspectOptions& options);
 
 struct DecodeOptions {
   std::string model = "builtin";
-  std::string fdp;              // calibrate the model to this FDP first (a file or target:NAME)
+  std::string fdp;  // calibrate the model to this FDP first (a file or target:NAME)
   std::string fap = "builtin";  // a FAP stream, or the built-in sequence
   std::string format;
   std::optional<double> fps;
   std::string output_dir = "fae-out";
-  std::string weighting;  // for every FAP; empty: the model's, else fae_bounds
+  std::string weighting;                   // for every FAP; empty: the model's, else fae_bounds
   std::vector<std::string> fits{"symmetry"};
   bool obj = true, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
   std::string view = "front";
@@ -105,8 +105,8 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options);
 
 // An FDP file, or "target:NAME" (a built-in calibration target, fae/calibration_targets.hpp).
 Expected<Fdp> load_fdp_source(const std::string& spec);
-Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
-                                      const HostOptions& host, const CalibrateSettings& settings = {});
+Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec, const HostOptions& host,
+                                      const CalibrateSettings& settings = {});
 std::string describe(const CalibrationReport& report);
 
 }  // namespace fae::cli

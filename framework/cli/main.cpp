@@ -1,8 +1,8 @@
 // fae: the Facial Animation Engine command. Exit codes: 0 success, 1 bad input, 2 bad usage.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "fae/render.hpp"
@@ -34,19 +34,14 @@ int main(int argc, char** argv) {
 
   DecodeOptions decode;
   auto* dec = app.add_subcommand("decode", "Decode a FAP stream and animate a face model with it");
-  dec->add_option("--model", decode.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")
-      ->capture_default_str();
+  dec->add_option("--model", decode.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")->capture_default_str();
   dec->add_option("--fap", decode.fap, "FAP stream to decode, or builtin (10 s showing what FAPs do)")
       ->capture_default_str();
-  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")
-      ->type_name("ID");
-  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")
-      ->check(CLI::PositiveNumber);
+  dec->add_option("--format", decode.format, "Read with this fap_source plugin instead of probing")->type_name("ID");
+  dec->add_option("--fps", decode.fps, "Frame rate to use when the stream gives none")->check(CLI::PositiveNumber);
   dec->add_option("-o,--output", decode.output_dir, "Output directory")->capture_default_str();
-  dec->add_option("--weighting", decode.weighting,
-                  "Weighting plugin for every FAP (default: the model's, else fae_bounds)");
-  dec->add_option("--fit", decode.fits, "Fill-in plugins, in order (none: no fill-in)")
-      ->capture_default_str();
+  dec->add_option("--weighting", decode.weighting, "Weighting plugin for every FAP (default: the model's, else fae_bounds)");
+  dec->add_option("--fit", decode.fits, "Fill-in plugins, in order (none: no fill-in)")->capture_default_str();
   dec->add_flag("!--no-obj", decode.obj, "No OBJ per frame");
   dec->add_flag("!--no-gltf", decode.gltf, "No glTF animation");
   dec->add_flag("!--gltf-json", decode.glb, "Write animation.gltf + .bin instead of animation.glb");
@@ -59,23 +54,18 @@ int main(int argc, char** argv) {
   dec->add_option("--height", decode.height, "Picture height")->check(CLI::Range(16, 4096));
   dec->add_option("--frames", decode.max_frames, "Decode at most N frames")->check(CLI::PositiveNumber);
 
-  dec->add_option(
-      "--fdp", decode.fdp,
-      "Calibrate the model to this FDP (file, or target:NAME) first; rules are made on the result");
+  dec->add_option("--fdp", decode.fdp,
+                  "Calibrate the model to this FDP (file, or target:NAME) first; rules are made on the result");
 
-  auto* fdp =
-      app.add_subcommand("fdp", "Facial definition parameters: extract them, list the built-in targets");
+  auto* fdp = app.add_subcommand("fdp", "Facial definition parameters: extract them, list the built-in targets");
   fdp->require_subcommand(1);
   fdp->fallthrough();
   FdpExtractOptions extract;
-  auto* fx =
-      fdp->add_subcommand("extract", "Write the FDP (every feature point) of a model or a built-in target");
-  fx->add_option("MODEL", extract.model,
-                 "Semantics file, builtin[:VERTICES[:SHAPE]] or quad (default: builtin)");
+  auto* fx = fdp->add_subcommand("extract", "Write the FDP (every feature point) of a model or a built-in target");
+  fx->add_option("MODEL", extract.model, "Semantics file, builtin[:VERTICES[:SHAPE]] or quad (default: builtin)");
   fx->add_option("--target", extract.target, "A built-in calibration target instead (fae fdp targets)")
       ->type_name("NAME");
-  fx->add_option("--vertices", extract.vertices, "Resolution of the target's head")
-      ->check(CLI::Range(500, 4000000));
+  fx->add_option("--vertices", extract.vertices, "Resolution of the target's head")->check(CLI::Range(500, 4000000));
   fx->add_option("--texture-size", extract.texture_size,
                  "Pixels of the target's texture picture (written beside the FDP as .png; 0: none)")
       ->check(CLI::Range(0, 8192));
@@ -87,15 +77,11 @@ int main(int argc, char** argv) {
   ca->add_option("--model", cal.model, "Semantics file, or builtin[:VERTICES[:SHAPE]], or quad")
       ->capture_default_str();
   ca->add_option("--fdp", cal.fdp, "FDP file (docs/calibration.md), or target:NAME")->required();
-  ca->add_option("-o,--output", cal.output_dir, "Output directory (model.yaml, head.obj, texture)")
-      ->required();
-  ca->add_option("--kernel", cal.settings.kernels,
-                 "RBF kernel plugin(s), coarse to fine (default: wu_c4 wu_c2)")
+  ca->add_option("-o,--output", cal.output_dir, "Output directory (model.yaml, head.obj, texture)")->required();
+  ca->add_option("--kernel", cal.settings.kernels, "RBF kernel plugin(s), coarse to fine (default: wu_c4 wu_c2)")
       ->type_name("ID");
-  auto* levels_opt =
-      ca->add_option("--levels", cal.settings.levels, "At most N levels")->check(CLI::PositiveNumber);
-  ca->add_flag("--single-level", cal.settings.single_level, "One level through every point")
-      ->excludes(levels_opt);
+  auto* levels_opt = ca->add_option("--levels", cal.settings.levels, "At most N levels")->check(CLI::PositiveNumber);
+  ca->add_flag("--single-level", cal.settings.single_level, "One level through every point")->excludes(levels_opt);
   ca->add_flag("!--no-texture", cal.settings.texture, "Ignore the FDP's texture coordinates");
 
   auto* model = app.add_subcommand("model", "Build the built-in head, or check a face model");
@@ -145,12 +131,10 @@ int main(int argc, char** argv) {
   auto* co = app.add_subcommand("conformance", "Run a profile's conformance suite on the plugins at hand");
   co->add_option("--profile", conf.profile, "simple or calibration")->capture_default_str();
   co->add_option("--model", conf.models, "Model(s) to check (default: the profile's)")->type_name("MODEL");
-  co->add_option("--weighting", conf.weightings, "Weighting plugin(s), or all (default: the profile's)")
-      ->type_name("ID");
+  co->add_option("--weighting", conf.weightings, "Weighting plugin(s), or all (default: the profile's)")->type_name("ID");
   co->add_option("--kernel", conf.kernels, "Calibration: RBF kernel plugin(s), or all")->type_name("ID");
   co->add_option("--case", conf.cases, "Run only these cases")->type_name("ID");
-  co->add_option("--corpus", conf.corpus_dir, "Directory holding fap/*.fap for the corpus case")
-      ->capture_default_str();
+  co->add_option("--corpus", conf.corpus_dir, "Directory holding fap/*.fap for the corpus case")->capture_default_str();
   co->add_flag("--failures", conf.failures_only, "Print only the checks that fail (and the summary)");
 
   try {
@@ -169,8 +153,7 @@ int main(int argc, char** argv) {
   if (ins->parsed()) return run_inspect(host, inspect);
   if (dec->parsed()) {
     if (!fae::parse_view_preset(decode.view)) {
-      fmt::print(stderr, "fae decode: --view {}: expected front, side, three_quarter, back or top\n",
-                 decode.view);
+      fmt::print(stderr, "fae decode: --view {}: expected front, side, three_quarter, back or top\n", decode.view);
       return kBadUsage;
     }
     return run_decode(host, decode);

@@ -3,8 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fmt/format.h>
 #include <algorithm>
+#include <fmt/format.h>
 
 #include "conformance_checks.hpp"
 
@@ -43,8 +43,7 @@ double ConformanceCase::number(const std::string& key, double fallback) const {
 }
 
 int ConformanceReport::failures() const {
-  return static_cast<int>(
-      std::count_if(lines.begin(), lines.end(), [](const ConformanceLine& l) { return !l.pass; }));
+  return static_cast<int>(std::count_if(lines.begin(), lines.end(), [](const ConformanceLine& l) { return !l.pass; }));
 }
 
 std::vector<std::string> conformance_profiles() {
@@ -109,8 +108,7 @@ Expected<ConformanceReport> run_conformance(const Registry& registry, const Conf
                         fmt::format("profile {} needs a {} plugin and there is none", profile.name, kind));
   }
   for (const std::string& id : options.cases)
-    if (std::none_of(profile.cases.begin(), profile.cases.end(),
-                     [&](const ConformanceCase& c) { return c.id == id; }))
+    if (std::none_of(profile.cases.begin(), profile.cases.end(), [&](const ConformanceCase& c) { return c.id == id; }))
       return make_error(ErrorCode::not_found, fmt::format("profile {} has no case '{}'", profile.name, id));
 
   ConformanceReport report;
@@ -120,8 +118,7 @@ Expected<ConformanceReport> run_conformance(const Registry& registry, const Conf
   };
   conformance::Runner runner(registry, profile, options, emit);
   for (const ConformanceCase& c : profile.cases) {
-    if (!options.cases.empty() &&
-        std::find(options.cases.begin(), options.cases.end(), c.id) == options.cases.end())
+    if (!options.cases.empty() && std::find(options.cases.begin(), options.cases.end(), c.id) == options.cases.end())
       continue;
     if (auto r = runner.run(c); !r) return r.error();
   }

@@ -20,7 +20,7 @@ struct Subject {
   RuleSet rules;
   std::unique_ptr<Animator> animator;
   Fapu fapu;
-  std::vector<float> neutral;  // 3 floats a vertex
+  std::vector<float> neutral;                          // 3 floats a vertex
   std::vector<std::array<int, 2>> edges;
   std::vector<double> edge_length;                     // neutral
   std::vector<std::vector<int>> face_neighbours;       // faces sharing an edge
@@ -33,10 +33,10 @@ struct Subject {
 // What the sound-face checks found on one frame.
 struct Soundness {
   bool finite = true;
-  int folds = 0;            // faces folded over their neighbours (and not at neutral)
-  double lid_depth = 0;     // deepest lid vertex inside an eyeball, of its radius
-  double lip_crossing = 0;  // how far an upper inner lip point went below its lower one, of MNS0
-  double strain = 0;        // largest |edge length / neutral length - 1|
+  int folds = 0;             // faces folded over their neighbours (and not at neutral)
+  double lid_depth = 0;      // deepest lid vertex inside an eyeball, of its radius
+  double lip_crossing = 0;   // how far an upper inner lip point went below its lower one, of MNS0
+  double strain = 0;         // largest |edge length / neutral length - 1|
 };
 
 class Runner {

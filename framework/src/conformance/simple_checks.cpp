@@ -1,8 +1,8 @@
 // The Simple profile's checks (conformance/simple/manifest.yaml).
-#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <map>
 
 #include "conformance_checks.hpp"
@@ -17,8 +17,7 @@ namespace fae::conformance {
 namespace {
 
 Eigen::Vector3d at(std::span<const float> p, int v) {
-  return {p[static_cast<std::size_t>(v) * 3], p[static_cast<std::size_t>(v) * 3 + 1],
-          p[static_cast<std::size_t>(v) * 3 + 2]};
+  return {p[static_cast<std::size_t>(v) * 3], p[static_cast<std::size_t>(v) * 3 + 1], p[static_cast<std::size_t>(v) * 3 + 2]};
 }
 
 std::string movement_of(const FaceModel& m, int fap) {
@@ -46,16 +45,14 @@ std::vector<double> values_of(const ConformanceCase& c, int fap) {
 FeaturePointId mirror_of(FeaturePointId id) {
   static const std::map<FeaturePointId, FeaturePointId> pairs = [] {
     std::map<FeaturePointId, FeaturePointId> m;
-    const int p[][4] = {{2, 4, 2, 5},    {2, 6, 2, 7},   {2, 8, 2, 9},   {2, 11, 2, 12}, {2, 13, 2, 14},
-                        {3, 1, 3, 2},    {3, 3, 3, 4},   {3, 5, 3, 6},   {3, 7, 3, 12},  {3, 8, 3, 11},
-                        {3, 9, 3, 10},   {3, 13, 3, 14}, {4, 1, 4, 2},   {4, 3, 4, 4},   {4, 5, 4, 6},
-                        {5, 1, 5, 2},    {5, 3, 5, 4},   {6, 3, 6, 4},   {8, 3, 8, 4},   {8, 5, 8, 6},
-                        {8, 7, 8, 8},    {8, 9, 8, 10},  {9, 1, 9, 2},   {9, 4, 9, 5},   {9, 6, 9, 7},
-                        {9, 13, 9, 14},  {10, 1, 10, 2}, {10, 3, 10, 4}, {10, 5, 10, 6}, {10, 7, 10, 8},
+    const int p[][4] = {{2, 4, 2, 5},   {2, 6, 2, 7},   {2, 8, 2, 9},   {2, 11, 2, 12}, {2, 13, 2, 14}, {3, 1, 3, 2},
+                        {3, 3, 3, 4},   {3, 5, 3, 6},   {3, 7, 3, 12},  {3, 8, 3, 11},  {3, 9, 3, 10},  {3, 13, 3, 14},
+                        {4, 1, 4, 2},   {4, 3, 4, 4},   {4, 5, 4, 6},   {5, 1, 5, 2},   {5, 3, 5, 4},   {6, 3, 6, 4},
+                        {8, 3, 8, 4},   {8, 5, 8, 6},   {8, 7, 8, 8},   {8, 9, 8, 10},  {9, 1, 9, 2},   {9, 4, 9, 5},
+                        {9, 6, 9, 7},   {9, 13, 9, 14}, {10, 1, 10, 2}, {10, 3, 10, 4}, {10, 5, 10, 6}, {10, 7, 10, 8},
                         {10, 9, 10, 10}, {11, 2, 11, 3}};
     for (const auto& q : p) {
-      const FeaturePointId a{std::uint8_t(q[0]), std::uint8_t(q[1])},
-          b{std::uint8_t(q[2]), std::uint8_t(q[3])};
+      const FeaturePointId a{std::uint8_t(q[0]), std::uint8_t(q[1])}, b{std::uint8_t(q[2]), std::uint8_t(q[3])};
       m[a] = b;
       m[b] = a;
     }
@@ -79,8 +76,7 @@ constexpr MirrorPair kMirrorPairs[] = {
 double distance_to_surface(const Mesh& mesh, const std::vector<int>& faces, const Eigen::Vector3d& p) {
   double best = 1e300;
   for (int f : faces) {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
-                          c = mesh.V.row(mesh.F(f, 2));
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     // Closest point on triangle (Ericson, Real-Time Collision Detection, 5.1.5).
     const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
     const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -146,8 +142,7 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   s->weighting = weighting;
   Diagnostics diag;
   auto prepared = prepared_.find(spec);
-  auto model =
-      prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
+  auto model = prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
   if (!model) return model.error().with_context("conformance model " + spec);
   s->model = std::move(*model);
   RuleOptions ro;
@@ -272,14 +267,13 @@ Soundness soundness(const Subject& s, std::span<const float> p, const FapValues&
 
 bool sound(const Soundness& q, const ConformanceCase& c) {
   return q.finite && q.folds == 0 && q.strain <= c.number("strain", 4.0) &&
-         q.lip_crossing <= c.number("lips_tolerance", 0.02) &&
-         q.lid_depth <= c.number("eyelid_tolerance", 0.01);
+         q.lip_crossing <= c.number("lips_tolerance", 0.02) && q.lid_depth <= c.number("eyelid_tolerance", 0.01);
 }
 
 std::string describe(const Soundness& q) {
   if (!q.finite) return "NaN or infinite position";
-  return fmt::format("folds {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius",
-                     q.folds, q.strain, q.lip_crossing, q.lid_depth);
+  return fmt::format("folds {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius", q.folds,
+                     q.strain, q.lip_crossing, q.lid_depth);
 }
 
 Expected<void> Runner::run(const ConformanceCase& c) {
@@ -309,8 +303,7 @@ Expected<void> Runner::neutral(const ConformanceCase& c) {
       FapValues zero{};
       S.animator->animate(zero, out);
       std::size_t differ = 0;
-      for (std::size_t i = 0; i < out.size(); ++i)
-        differ += out[i] != float(S.model.mesh.V(Eigen::Index(i / 3), Eigen::Index(i % 3)));
+      for (std::size_t i = 0; i < out.size(); ++i) differ += out[i] != float(S.model.mesh.V(Eigen::Index(i / 3), Eigen::Index(i % 3)));
       line(c, S.label(), differ == 0, fmt::format("{} coordinates differ from the neutral mesh", differ));
     }
   return {};
@@ -327,8 +320,7 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
       std::vector<float> out(S.neutral.size());
       for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
         const FapInfo& info = fap_info(n);
-        if (info.is_rotation() || info.axis() < 0 || !S.model.fap[static_cast<std::size_t>(n)].defined)
-          continue;
+        if (info.is_rotation() || info.axis() < 0 || !S.model.fap[static_cast<std::size_t>(n)].defined) continue;
         const int fp = S.model.vertex_of(info.feature_point);
         const std::string mv = movement_of(S.model, n);
         const double unit = S.fapu.unit(info.unit);
@@ -346,16 +338,14 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
             std::vector<int> near;
             const Eigen::Vector3d q = at(out, fp);
             for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-              if ((mesh.V.row(mesh.F(f, 0)).transpose() - q).norm() < 3 * d.norm() + 1e-9)
-                near.push_back(int(f));
+              if ((mesh.V.row(mesh.F(f, 0)).transpose() - q).norm() < 3 * d.norm() + 1e-9) near.push_back(int(f));
             worst_surface = std::max(worst_surface, distance_to_surface(mesh, near, q) / d.norm());
           }
         }
         const bool pass = worst <= tol && worst_off <= tol && worst_surface <= surf_tol;
         std::string fig = fmt::format("along the axis off by {:.2e} FAPU", worst);
         if (mv == "translate_axis") fig += fmt::format(", across it {:.2e} FAPU", worst_off);
-        if (mv == "translate_surface")
-          fig += fmt::format(", off the surface {:.3f} of the move", worst_surface);
+        if (mv == "translate_surface") fig += fmt::format(", off the surface {:.3f} of the move", worst_surface);
         line(c, fmt::format("{} FAP {} {} ({})", S.label(), n, info.name, mv), pass, fig);
       }
     }
@@ -507,8 +497,7 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
           continue;
         }
         std::vector<std::unique_ptr<Fit>> fits;
-        if (auto fit = registry_.create<Fit>(profile_.fit.empty() ? "symmetry" : profile_.fit))
-          fits.push_back(std::move(*fit));
+        if (auto fit = registry_.create<Fit>(profile_.fit.empty() ? "symmetry" : profile_.fit)) fits.push_back(std::move(*fit));
         FapDecoder decoder(builtin_high_level_tables(), std::move(fits));
         FapFrame frame;
         FapValues values{};
@@ -572,8 +561,7 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
       double worst = 0;
       int worst_pair = 0;
       for (const MirrorPair& pair : kMirrorPairs) {
-        if (!a.fap[static_cast<std::size_t>(pair.right)].defined ||
-            !b.fap[static_cast<std::size_t>(pair.left)].defined)
+        if (!a.fap[static_cast<std::size_t>(pair.right)].defined || !b.fap[static_cast<std::size_t>(pair.left)].defined)
           continue;
         const FapInfo& info = fap_info(pair.left);
         const double unit = ra->fapu.unit(info.unit);
@@ -587,8 +575,7 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
           // Displacement scale: for rotations the angle moves points by value x AU x distance.
           const double scale = info.is_rotation() ? unit * ra->fapu.es0 : unit;
           for (std::size_t q = 0; q < A.vertex_count(); ++q) {
-            const double dx = -pa[3 * q] - pb[3 * q], dy = pa[3 * q + 1] - pb[3 * q + 1],
-                         dz = pa[3 * q + 2] - pb[3 * q + 2];
+            const double dx = -pa[3 * q] - pb[3 * q], dy = pa[3 * q + 1] - pb[3 * q + 1], dz = pa[3 * q + 2] - pb[3 * q + 2];
             const double d = std::sqrt(dx * dx + dy * dy + dz * dz) / scale;
             if (d > worst) worst = d, worst_pair = pair.left;
           }
@@ -613,8 +600,7 @@ Expected<void> Runner::hold(const ConformanceCase& c) {
   decoder.push(f2, out);  // nothing sent
   const bool still = out[31] == 120 && out[3] == 200;
   line(c, "FapDecoder", held && still,
-       fmt::format("after a frame without FAP 31: {}, after an empty frame: {} and {}", out[31], out[31],
-                   out[3]));
+       fmt::format("after a frame without FAP 31: {}, after an empty frame: {} and {}", out[31], out[31], out[3]));
   return {};
 }
 
@@ -633,10 +619,9 @@ Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
         FapValues out{};
         decoder.push(f, out);
         for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want =
-              t.visemes[static_cast<std::size_t>(v1)][static_cast<std::size_t>(n)] * blend / 63.0 +
-              t.visemes[static_cast<std::size_t>(v2)][static_cast<std::size_t>(n)] * (1 - blend / 63.0) +
-              (n == 3 ? 50 : 0);
+          const double want = t.visemes[static_cast<std::size_t>(v1)][static_cast<std::size_t>(n)] * blend / 63.0 +
+                              t.visemes[static_cast<std::size_t>(v2)][static_cast<std::size_t>(n)] * (1 - blend / 63.0) +
+                              (n == 3 ? 50 : 0);
           worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
         }
       }
@@ -659,10 +644,9 @@ Expected<void> Runner::expression_blend(const ConformanceCase& c) {
         FapValues out{};
         decoder.push(f, out);
         for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want =
-              t.expressions[static_cast<std::size_t>(e1)][static_cast<std::size_t>(n)] * i1 / 63.0 +
-              t.expressions[static_cast<std::size_t>(e2)][static_cast<std::size_t>(n)] * i2 / 63.0 +
-              (n == 31 ? 40 : 0);
+          const double want = t.expressions[static_cast<std::size_t>(e1)][static_cast<std::size_t>(n)] * i1 / 63.0 +
+                              t.expressions[static_cast<std::size_t>(e2)][static_cast<std::size_t>(n)] * i2 / 63.0 +
+                              (n == 31 ? 40 : 0);
           worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
         }
       }
