@@ -49,8 +49,7 @@ TEST_P(Conformance, CasePasses) {
   options.weightings = {p.weighting};
   options.corpus_dir = testing::corpus_dir();
   auto report = run_conformance(registry, *profile, options, [](const ConformanceLine& l) {
-    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(),
-                l.figure.c_str());
+    std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(), l.figure.c_str());
   });
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->lines.empty());
