@@ -81,6 +81,8 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const std::string&
   options.multilevel = !settings.single_level;
   options.max_levels = settings.levels;
   options.texture = settings.texture;
+  options.support_factor = settings.support_factor;
+  options.coarsest_size = settings.coarsest_size;
   return calibrate(model, *fdp, options);
 }
 

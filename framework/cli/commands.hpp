@@ -94,6 +94,8 @@ struct CalibrateSettings {
   int levels = 0;                    // > 0: at most this many levels
   bool single_level = false;
   bool texture = true;
+  double support_factor = 4;  // rho_0 in fill distances of level 0
+  int coarsest_size = 8;
 };
 struct CalibrateOptions {
   std::string model = "builtin";

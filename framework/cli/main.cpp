@@ -83,6 +83,13 @@ int main(int argc, char** argv) {
   auto* levels_opt = ca->add_option("--levels", cal.settings.levels, "At most N levels")->check(CLI::PositiveNumber);
   ca->add_flag("--single-level", cal.settings.single_level, "One level through every point")->excludes(levels_opt);
   ca->add_flag("!--no-texture", cal.settings.texture, "Ignore the FDP's texture coordinates");
+  ca->add_option("--support-factor", cal.settings.support_factor,
+                 "Support of level 0 in fill distances of its points")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  ca->add_option("--coarsest", cal.settings.coarsest_size, "Points of level 0")
+      ->check(CLI::Range(1, 84))
+      ->capture_default_str();
 
   auto* model = app.add_subcommand("model", "Build the built-in head, or check a face model");
   model->require_subcommand(1);

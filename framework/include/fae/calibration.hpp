@@ -27,8 +27,8 @@ struct CalibrationOptions {
   std::vector<std::string> kernel_ids;  // their plugin ids, for messages (set by use_kernels)
   bool multilevel = true;               // false: one level through every transmitted point
   int max_levels = 0;                   // > 0: at most this many levels
-  int coarsest_size = 4;                // points of level 0 (farthest-point thinning)
-  double support_factor = 3;            // rho_0 = support_factor * the fill distance of level 0
+  int coarsest_size = 8;                // points of level 0 (farthest-point thinning)
+  double support_factor = 4;            // rho_0 = support_factor * the fill distance of level 0
   bool texture = true;                  // give the model texture coordinates when the FDP has them
   // Largest allowed miss at a transmitted point, in head heights (the model's vertical extent).
   double tolerance = 1e-6;
