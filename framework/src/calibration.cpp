@@ -89,7 +89,7 @@ Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
     y.row(i) = p.position.transpose();
   }
   double scale = 1;
-  const Eigen::Matrix4d t = similarity(x, y, scale);
+  similarity(x, y, scale);
   const double coincide = 1e-6 * height * scale;
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j) {
@@ -116,29 +116,28 @@ Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
         fmt::format("{}: all {} feature points lie on one plane while the model's do not: the "
                     "calibration would flatten the face (expected 3D positions, not a picture's)",
                     src, n));
-  // Far outside: a point much farther than half a head from where the others say it should be.
-  const double far = 0.5 * height * scale;
-  Eigen::Index worst = 0;
-  double worst_r = -1;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double r = (apply(t, x.row(i).transpose()) - y.row(i).transpose()).norm();
-    if (r > worst_r) worst_r = r, worst = i;
-  }
-  if (worst_r > far) {
-    // Judge it by a fit of the others, so it does not pull the similarity toward itself.
+  // Far outside: a point more than half a head from where a similarity fit of the others puts it
+  // (leave one out, so the point cannot pull the fit toward itself). Fewer than 6 points do not
+  // place a head well enough to judge one of them.
+  if (n >= 6) {
+    Eigen::Index worst = -1;
+    double worst_ratio = 1, worst_r = 0, worst_limit = 0;
     Matrix xo(n - 1, 3), yo(n - 1, 3);
-    for (Eigen::Index i = 0, k = 0; i < n; ++i)
-      if (i != worst) xo.row(k) = x.row(i), yo.row(k++) = y.row(i);
-    double s2 = 1;
-    const Eigen::Matrix4d t2 = n - 1 >= 1 ? similarity(xo, yo, s2) : t;
-    const double r2 = (apply(t2, x.row(worst).transpose()) - y.row(worst).transpose()).norm();
-    if (r2 > 0.5 * height * s2) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0, k = 0; j < n; ++j)
+        if (j != i) xo.row(k) = x.row(j), yo.row(k++) = y.row(j);
+      double s = 1;
+      const Eigen::Matrix4d ti = similarity(xo, yo, s);
+      const double r = (apply(ti, x.row(i).transpose()) - y.row(i).transpose()).norm();
+      const double limit = 0.5 * height * s;
+      if (r > worst_ratio * limit) worst = i, worst_ratio = r / limit, worst_r = r, worst_limit = limit;
+    }
+    if (worst >= 0) {
       const FdpPoint& p = fdp.points[static_cast<std::size_t>(worst)];
-      return make_error(
-          ErrorCode::out_of_range,
-          fmt::format("{}: feature point {} at {} is far outside the head: {:.4g} from where the "
-                      "other points put it, expected within half the head's height ({:.4g})",
-                      where(fdp, p), p.id.str(), vec(p.position), r2, 0.5 * height * s2));
+      return make_error(ErrorCode::out_of_range,
+                        fmt::format("{}: feature point {} at {} is far outside the head: {:.4g} from where the "
+                                    "other points put it, expected within half the head's height ({:.4g})",
+                                    where(fdp, p), p.id.str(), vec(p.position), worst_r, worst_limit));
     }
   }
   return {};

@@ -63,7 +63,7 @@ int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX
       umin = std::min(umin, before(mesh.F(f, k), 0));
       umax = std::max(umax, before(mesh.F(f, k), 0));
     }
-    if (umax - umin > 0.5) continue;  // across a cylindrical seam
+    if (projection == TextureProjection::cylindrical && umax - umin > 0.5) continue;  // across the seam
     if (a0 * signed_area(after, mesh, f) <= 0) ++folds;
   }
   return folds;

@@ -55,3 +55,11 @@ target_link_libraries(third_party_model_test PRIVATE fae::framework fae::testing
 target_compile_definitions(third_party_model_test PRIVATE FAE_EXE="$<TARGET_FILE:fae>")
 add_dependencies(third_party_model_test fae)
 gtest_discover_tests(third_party_model_test DISCOVERY_TIMEOUT 60)
+
+# The calibration block: FDP files, the calibrator, the texture warp, the built-in targets.
+add_executable(calibration_test calibration_test.cpp)
+target_link_libraries(calibration_test PRIVATE fae::framework fae::builtins fae::testing GTest::gtest_main)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  target_compile_definitions(calibration_test PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()
+gtest_discover_tests(calibration_test DISCOVERY_TIMEOUT 60)

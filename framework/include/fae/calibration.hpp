@@ -60,7 +60,7 @@ struct Calibration {
 // points that coincide, or two that are one vertex of the model; four or more transmitted points
 // all on one plane when the model's are not (the face would be flattened); a point far outside
 // the head (more than half a head height from where a similarity fit of the model's feature
-// points puts it).
+// points to the other transmitted points puts it; with 6 points or more).
 Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model);
 
 // Validates, fits and applies. Errors: validation's, an empty kernel list, a fit that fails (a

@@ -1,0 +1,448 @@
+// The calibration block: FDP files (round trip, every error), the calibrator (exact at the
+// points sent, on several targets and subsets; affine maps reproduced; rigid parts rigid; pivots
+// and FAPU follow), the texture warp (exact, fold-free) and the degenerate FDPs.
+#include "fae/calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "fae/builtin_plugins.hpp"
+#include "fae/calibration_targets.hpp"
+#include "fae/fdp.hpp"
+#include "fae/head.hpp"
+#include "fae/quad_head.hpp"
+#include "fae/registry.hpp"
+#include "fae/texture_calibration.hpp"
+#include "testing.hpp"
+
+namespace fae {
+namespace {
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+const Registry& registry() {
+  static Registry* r = [] {
+    auto* reg = new Registry();
+    EXPECT_TRUE(add_builtin_plugins(*reg));
+#ifdef FAE_DEFAULT_PLUGIN_DIR  // a module build: no built-ins
+    for (auto& e : reg->load_directory(FAE_DEFAULT_PLUGIN_DIR)) ADD_FAILURE() << e.message;
+#endif
+    return reg;
+  }();
+  return *r;
+}
+
+CalibrationOptions options(std::vector<std::string> kernels = {"wu_c4", "wu_c2"}) {
+  CalibrationOptions o;
+  auto r = use_kernels(o, registry(), kernels);
+  EXPECT_TRUE(r) << (r ? "" : r.error().message);
+  return o;
+}
+
+const FaceModel& head() {
+  static const FaceModel m = [] {
+    HeadOptions o;
+    o.vertices = 2000;
+    auto h = build_head(o);
+    EXPECT_TRUE(h) << (h ? "" : h.error().message);
+    return h ? *h : FaceModel{};
+  }();
+  return m;
+}
+
+const Fdp& target(const std::string& name) {
+  static std::map<std::string, Fdp> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  auto t = builtin_calibration_target(name);
+  EXPECT_TRUE(t) << (t ? "" : t.error().message);
+  return cache[name] = t ? t->fdp : Fdp{};
+}
+
+double max_miss(const FaceModel& calibrated, const Fdp& fdp) {
+  double worst = 0;
+  for (const FdpPoint& p : fdp.points)
+    worst =
+        std::max(worst, (calibrated.mesh.V.row(calibrated.vertex_of(p.id)).transpose() - p.position).norm());
+  return worst;
+}
+
+// ---- FDP files ----------------------------------------------------------------------------
+
+TEST(Fdp, RoundTripIsExact) {
+  Fdp fdp = target("broad");
+  fdp.name = "a \"quoted\" name";
+  fdp.texture = "face.png";
+  const std::string text = format_fdp(fdp);
+  auto back = parse_fdp(text, "broad.yaml", "/somewhere");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->name, fdp.name);
+  EXPECT_EQ(back->texture, fdp.texture);
+  EXPECT_EQ(back->texture_path(), std::filesystem::path("/somewhere/face.png"));
+  EXPECT_EQ(back->projection, fdp.projection);
+  ASSERT_EQ(back->points.size(), fdp.points.size());
+  for (std::size_t i = 0; i < fdp.points.size(); ++i) {
+    EXPECT_EQ(back->points[i].id, fdp.points[i].id);
+    EXPECT_EQ(back->points[i].position, fdp.points[i].position) << fdp.points[i].id.str();  // bit for bit
+    EXPECT_EQ(back->points[i].line, int(i) + 5);
+  }
+  ASSERT_EQ(back->texture_coordinates.size(), fdp.texture_coordinates.size());
+  for (std::size_t i = 0; i < fdp.texture_coordinates.size(); ++i)
+    EXPECT_EQ(back->texture_coordinates[i].uv, fdp.texture_coordinates[i].uv);
+}
+
+TEST(Fdp, FileRoundTripAndPlanarProjection) {
+  testing::TempDir dir;
+  Fdp fdp = target("quad");
+  EXPECT_EQ(fdp.projection, TextureProjection::planar);
+  ASSERT_TRUE(write_fdp(fdp, dir.path() / "q.yaml"));
+  auto back = read_fdp(dir.path() / "q.yaml");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->source, (dir.path() / "q.yaml").string());
+  EXPECT_EQ(back->projection, TextureProjection::planar);
+  EXPECT_EQ(back->points.size(), 84u);
+  auto missing = read_fdp(dir.path() / "nope.yaml");
+  ASSERT_FALSE(missing);
+  EXPECT_TRUE(has(missing.error().message, "nope.yaml: cannot open")) << missing.error().message;
+}
+
+TEST(Fdp, ExtractTakesEveryFeaturePointOfTheModel) {
+  const Fdp fdp = extract_fdp(head());
+  EXPECT_EQ(fdp.points.size(), 84u);
+  for (const FdpPoint& p : fdp.points) EXPECT_EQ(p.position, *head().feature_point(p.id));
+  EXPECT_FALSE(fdp.has_texture());
+}
+
+struct BadFdp {
+  const char* text;
+  const char* expect;
+};
+
+TEST(Fdp, EveryErrorNamesFileLineAndWhatWasExpected) {
+  const BadFdp cases[] = {
+      {"fdp: 1\nfeature_points:\n  2.1: [0, 0, 0]\n  12.1: [1, 2, 3]\n",
+       "f.yaml:4: '12.1' is not an MPEG-4 feature point (expected a name like 2.1 .. 11.6)"},
+      {"feature_points:\n  2.1: [0, .nan, 0]\n",
+       "f.yaml:2: feature point 2.1 y: expected a finite number, got '.nan'"},
+      {"feature_points:\n  2.1: [0, 0, .inf]\n", "f.yaml:2: feature point 2.1 z: expected a finite number"},
+      {"feature_points:\n  2.1: [0, 0, 0]\n  3.5: [1, 1, 1]\n  2.1: [0, 0, 1]\n",
+       "f.yaml:4: feature point 2.1 given twice (first on line 2)"},
+      {"feature_points:\n  2.1: [0, 0]\n", "f.yaml:2: feature point 2.1: expected [x, y, z]"},
+      {"feature_points:\n  2.1: [0, zero, 0]\n",
+       "f.yaml:2: feature point 2.1 y: expected a number, got 'zero'"},
+      {"feature_points: [1, 2]\n", "f.yaml:1: feature_points: expected a map"},
+      {"fdp: 2\nfeature_points: {}\n", "f.yaml:1: fdp: expected format version 1, got 2"},
+      {"colour: red\n", "f.yaml:1: unknown key 'colour' (expected fdp, name, feature_points, texture)"},
+      {"name: x\n", "no feature_points"},
+      {"feature_points:\n  2.1: [0, 0, 0]\ntexture:\n  projection: spherical\n",
+       "f.yaml:4: texture projection: expected cylindrical or planar, got 'spherical'"},
+      {"feature_points:\n  2.1: [0, 0, 0]\ntexture:\n  coordinates:\n    2.1: [0.5]\n",
+       "f.yaml:5: texture coordinates of 2.1: expected [u, v]"},
+      {"feature_points:\n  2.1: [0, 0, 0]\ntexture:\n  coordinates:\n    2.1: [0.5, 0.5]\n    2.1: [0.5, "
+       "0.6]\n",
+       "f.yaml:6: texture coordinates of 2.1 given twice (first on line 5)"},
+      {"feature_points:\n  2.1: [0, 0, 0]\ntexture:\n  image: face.png\n", "an image without coordinates"},
+      {"feature_points:\n  2.1: [0, 0, 0]\ntexture:\n  scale: 2\n", "f.yaml:4: texture: unknown key 'scale'"},
+      {"feature_points: {2.1: [0, 0, 0]\n", "f.yaml:"},
+      {"- 1\n- 2\n", "expected a map with feature_points"},
+  };
+  for (const BadFdp& c : cases) {
+    auto r = parse_fdp(c.text, "f.yaml");
+    ASSERT_FALSE(r) << c.text;
+    EXPECT_TRUE(has(r.error().message, c.expect)) << r.error().message << "\nexpected: " << c.expect;
+  }
+}
+
+// ---- validation ---------------------------------------------------------------------------
+
+Fdp subset(const Fdp& from, std::initializer_list<const char*> ids) {
+  Fdp out;
+  out.source = "test.yaml";
+  int line = 3;
+  for (const char* id : ids) {
+    const FdpPoint* p = from.point(*parse_feature_point(id));
+    EXPECT_TRUE(p) << id;
+    if (p) out.points.push_back({p->id, p->position, line++});
+  }
+  return out;
+}
+
+TEST(Calibration, DegenerateFdpsAreClearErrors) {
+  const Fdp t = target("broad");
+  auto error_of = [&](const Fdp& fdp, const FaceModel& model = head()) {
+    auto r = calibrate(model, fdp, options());
+    return r ? std::string("no error") : r.error().message;
+  };
+  {
+    Fdp none;
+    none.source = "empty.yaml";
+    EXPECT_TRUE(has(error_of(none), "empty.yaml: no feature points to calibrate to")) << error_of(none);
+  }
+  {
+    Fdp f = subset(t, {"2.1", "3.5", "3.6", "9.3"});
+    f.points[3].position = f.points[1].position + Eigen::Vector3d(1e-9, 0, 0);
+    const std::string e = error_of(f);
+    EXPECT_TRUE(has(e, "test.yaml:6: feature points 9.3 and 3.5 (line 4) coincide")) << e;
+  }
+  {
+    Fdp f = subset(t, {"2.1", "3.5", "3.6", "9.3", "11.4", "8.3"});
+    for (auto& p : f.points) p.position.z() = 7;
+    const std::string e = error_of(f);
+    EXPECT_TRUE(has(e, "test.yaml: all 6 feature points lie on one plane while the model's do not")) << e;
+  }
+  {
+    Fdp f = subset(t, {"2.1", "3.5", "3.6", "9.3", "11.4", "8.3"});
+    f.points[4].position += Eigen::Vector3d(0, 900, 0);
+    const std::string e = error_of(f);
+    EXPECT_TRUE(has(e, "test.yaml:7: feature point 11.4 at")) << e;
+    EXPECT_TRUE(has(e, "is far outside the head")) << e;
+  }
+  {
+    FaceModel m = head();
+    m.feature_vertex[static_cast<std::size_t>(feature_point_slot({9, 3}))] = -1;
+    const std::string e = error_of(subset(t, {"2.1", "3.5", "9.3"}), m);
+    EXPECT_TRUE(has(e, "test.yaml:5: feature point 9.3: the model")) << e;
+    EXPECT_TRUE(has(e, "has no vertex for it")) << e;
+  }
+  {
+    FaceModel m = head();
+    m.feature_vertex[static_cast<std::size_t>(feature_point_slot({9, 3}))] = m.vertex_of({2, 1});
+    const std::string e = error_of(subset(t, {"2.1", "3.5", "9.3"}), m);
+    EXPECT_TRUE(has(e, "feature points 2.1 and 9.3 are one vertex")) << e;
+  }
+  {
+    CalibrationOptions o;
+    auto r = calibrate(head(), t, o);
+    ASSERT_FALSE(r);
+    EXPECT_TRUE(has(r.error().message, "no RBF kernel")) << r.error().message;
+    EXPECT_FALSE(use_kernels(o, registry(), std::vector<std::string>{"no_such_kernel"}));
+  }
+}
+
+// ---- the calibrator ------------------------------------------------------------------------
+
+TEST(Calibration, ExactOnEveryTarget) {
+  for (const std::string& name : builtin_calibration_target_names())
+    for (const FaceModel* model : {&head()}) {
+      const Fdp& t = target(name);
+      auto r = calibrate(*model, t, options());
+      ASSERT_TRUE(r) << name << ": " << r.error().message;
+      const double h = head_height(model->mesh);
+      EXPECT_LE(max_miss(r->model, t), 1e-6 * h) << name;
+      EXPECT_LE(r->report.max_miss, 1e-6) << name;
+      EXPECT_GT(r->report.levels, 1) << name;
+      EXPECT_TRUE(r->model.mesh.V.allFinite());
+      EXPECT_EQ(r->model.mesh.F, model->mesh.F);  // same topology
+      // FAPU recomputed on the result.
+      auto f = r->model.fapu();
+      ASSERT_TRUE(f);
+      EXPECT_EQ(r->report.fapu_after.es0, f->es0);
+      const double es = t.point({3, 5})->position.x() - t.point({3, 6})->position.x();
+      EXPECT_NEAR(f->es0, es, 1e-6 * h) << name;
+    }
+}
+
+TEST(Calibration, TheQuadHeadCalibratesToo) {
+  auto quad = quad_head_model();
+  ASSERT_TRUE(quad) << quad.error().message;
+  for (const char* name : {"broad", "extreme"}) {
+    auto r = calibrate(*quad, target(name), options());
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LE(max_miss(r->model, target(name)), 1e-6 * head_height(quad->mesh));
+  }
+}
+
+TEST(Calibration, RandomSubsetsFromThreePointsUpAreExact) {
+  std::mt19937 rng(5);
+  const Fdp& t = target("extreme");
+  const double h = head_height(head().mesh);
+  for (int size = 3; size <= 84; size += (size < 12 ? 1 : 9)) {
+    Fdp sub = t;
+    std::shuffle(sub.points.begin(), sub.points.end(), rng);
+    sub.points.resize(static_cast<std::size_t>(size));
+    sub.texture_coordinates.clear();
+    auto r = calibrate(head(), sub, options());
+    ASSERT_TRUE(r) << size << ": " << r.error().message;
+    EXPECT_LE(max_miss(r->model, sub), 1e-6 * h) << size;
+    if (size == 3) {
+      bool noted = false;
+      for (const auto& n : r->report.notes) noted |= has(n, "cannot carry an affine map");
+      EXPECT_TRUE(noted) << "three points fall back to a translation";
+    }
+  }
+}
+
+TEST(Calibration, SingleLevelAndOtherKernels) {
+  const Fdp& t = target("broad");
+  const double h = head_height(head().mesh);
+  for (const char* k : {"wu_c0", "linear", "thin_plate", "paper_phi33"}) {
+    CalibrationOptions o = options({k});
+    o.multilevel = false;
+    auto r = calibrate(head(), t, o);
+    ASSERT_TRUE(r) << k << ": " << r.error().message;
+    EXPECT_EQ(r->report.levels, 1) << k;
+    EXPECT_LE(max_miss(r->model, t), 1e-6 * h) << k;
+  }
+  // A smooth compact kernel on one level spanning the face: an ill-conditioned system, an error
+  // that says so (the reason for the multilevel scheme).
+  CalibrationOptions o = options({"wu_c4"});
+  o.multilevel = false;
+  auto r = calibrate(head(), t, o);
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(has(r.error().message, "ill-conditioned") || has(r.error().message, "singular"))
+      << r.error().message;
+}
+
+TEST(Calibration, ItsOwnFeaturePointsChangeNothing) {
+  auto r = calibrate(head(), extract_fdp(head()), options());
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_LE((r->model.mesh.V - head().mesh.V).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Calibration, AnAffineMapIsReproducedEverywhere) {
+  Eigen::Matrix3d a;
+  a << 1.1, 0.05, 0, -0.02, 0.95, 0.03, 0, 0.04, 1.2;
+  const Eigen::Vector3d b(3, -2, 5);
+  Fdp fdp = extract_fdp(head());
+  for (auto& p : fdp.points) p.position = a * p.position + b;
+  auto r = calibrate(head(), fdp, options());
+  ASSERT_TRUE(r) << r.error().message;
+  std::vector<char> rigid(static_cast<std::size_t>(head().mesh.V.rows()), 0);
+  for (const RigidPart& part : head().rigid_parts)
+    if (part.rigid)
+      for (int v : part.vertices) rigid[static_cast<std::size_t>(v)] = 1;
+  double worst = 0;
+  for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v)
+    if (!rigid[static_cast<std::size_t>(v)])
+      worst = std::max(
+          worst, (r->model.mesh.V.row(v).transpose() - (a * head().mesh.V.row(v).transpose() + b)).norm());
+  EXPECT_LE(worst, 1e-9);
+}
+
+TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
+  for (const char* name : {"broad", "extreme", "quad"}) {
+    auto r = calibrate(head(), target(name), options());
+    ASSERT_TRUE(r) << r.error().message;
+    const double h = head_height(head().mesh);
+    for (std::size_t i = 0; i < head().rigid_parts.size(); ++i) {
+      const RigidPart& before = head().rigid_parts[i];
+      const RigidPart& after = r->model.rigid_parts[i];
+      if (!before.rigid) continue;
+      // Pairwise distances keep one ratio (1 unless the part holds two points sent).
+      const int a = before.vertices.front();
+      double ratio = -1, spread = 0;
+      for (int v : before.vertices) {
+        if (v == a) continue;
+        const double d0 = (head().mesh.V.row(v) - head().mesh.V.row(a)).norm();
+        const double d1 = (r->model.mesh.V.row(v) - r->model.mesh.V.row(a)).norm();
+        if (ratio < 0) ratio = d1 / d0;
+        spread = std::max(spread, std::abs(d1 - ratio * d0));
+      }
+      EXPECT_LE(spread, 1e-6 * h) << name << " " << before.name;
+      // The pivot moved with the part: the vertex nearest it keeps its offset (scaled).
+      const Eigen::Vector3d off0 = head().mesh.V.row(a).transpose() - before.pivot;
+      const Eigen::Vector3d off1 = r->model.mesh.V.row(a).transpose() - after.pivot;
+      EXPECT_NEAR(off1.norm(), ratio * off0.norm(), 1e-6 * h) << name << " " << before.name;
+      if (std::string(name) != "quad" && before.name.rfind("eye", 0) == 0) {
+        EXPECT_NEAR(ratio, 1.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Calibration, TheJawPivotParameterFollows) {
+  auto r = calibrate(head(), target("extreme"), options());
+  ASSERT_TRUE(r) << r.error().message;
+  const Params& before = head().fap[3].params;
+  const Params& after = r->model.fap[3].params;
+  ASSERT_TRUE(before.count("pivot_y") && after.count("pivot_y"));
+  EXPECT_NE(before.at("pivot_z"), after.at("pivot_z"));
+}
+
+// ---- texture -----------------------------------------------------------------------------
+
+TEST(TextureCalibration, ExactAndFoldFreeForBothProjections) {
+  for (const char* name : {"broad", "long_nose", "extreme", "quad"}) {
+    const Fdp& t = target(name);
+    auto r = calibrate(head(), t, options());
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_TRUE(r->report.textured);
+    ASSERT_TRUE(r->model.mesh.has_uv());
+    double miss = 0;
+    for (const FdpTexturePoint& p : t.texture_coordinates)
+      miss = std::max(miss, (r->model.mesh.UV.row(r->model.vertex_of(p.id)).transpose() - p.uv).norm());
+    EXPECT_LE(miss, 1e-9) << name;
+    EXPECT_EQ(count_uv_folds(r->model.mesh, t.projection, project_texture(r->model.mesh, t.projection),
+                             r->model.mesh.UV),
+              0)
+        << name;
+    EXPECT_EQ(r->report.uv_folds, 0);
+  }
+}
+
+TEST(TextureCalibration, ProjectionsAreNormalised) {
+  Mesh m;
+  m.V.resize(4, 3);
+  m.V << -1, 0, 0, 1, 2, 0, 0, 1, 1, 0, 1, -1;
+  const MatrixX2d cyl = project_texture(m, TextureProjection::cylindrical);
+  EXPECT_DOUBLE_EQ(cyl(2, 0), 0.5);   // straight ahead (+z)
+  EXPECT_DOUBLE_EQ(cyl(1, 0), 0.75);  // the face's left (+x)
+  EXPECT_DOUBLE_EQ(cyl(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(cyl(1, 1), 1.0);
+  const MatrixX2d pl = project_texture(m, TextureProjection::planar);
+  EXPECT_DOUBLE_EQ(pl(0, 0), 0.0);  // x from -1 .. 1 over the larger side, 2
+  EXPECT_DOUBLE_EQ(pl(1, 0), 1.0);
+  EXPECT_DOUBLE_EQ(pl(2, 1), 0.5);
+}
+
+TEST(TextureCalibration, FoldsAreCounted) {
+  Mesh m;
+  m.V.resize(3, 3);
+  m.V << 0, 0, 1, 1, 0, 1, 0, 1, 1;
+  m.F.resize(1, 3);
+  m.F << 0, 1, 2;
+  MatrixX2d before(3, 2), after(3, 2);
+  before << 0, 0, 1, 0, 0, 1;
+  after << 0, 0, -1, 0, 0, 1;  // mirrored: turned over
+  EXPECT_EQ(count_uv_folds(m, TextureProjection::planar, before, before), 0);
+  EXPECT_EQ(count_uv_folds(m, TextureProjection::planar, before, after), 1);
+}
+
+TEST(TextureCalibration, PointsOnOneTexturePointAreAnError) {
+  Fdp fdp = subset(target("broad"), {"2.1", "3.5", "3.6", "9.3"});
+  fdp.projection = TextureProjection::planar;
+  // 9.3 and 2.1 both on the midline: give 2.1's texture point a copy of 9.3's position in x, y.
+  FaceModel m = head();
+  const int v21 = m.vertex_of({2, 1}), v93 = m.vertex_of({9, 3});
+  m.mesh.V(v21, 0) = m.mesh.V(v93, 0);
+  m.mesh.V(v21, 1) = m.mesh.V(v93, 1);
+  fdp.texture_coordinates = {{{2, 1}, {0.5, 0.1}, 8}, {{9, 3}, {0.5, 0.5}, 9}};
+  MultilevelRbfOptions o;
+  o.kernels = options().kernels;
+  auto r = calibrate_texture(m, fdp, o);
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(has(r.error().message, "test.yaml:9: texture coordinates of 9.3 and 2.1 (line 8)"))
+      << r.error().message;
+  EXPECT_TRUE(has(r.error().message, "project onto one texture point")) << r.error().message;
+}
+
+TEST(CalibrationTargets, AtLeastSixShapesAndTheQuadHead) {
+  const auto names = builtin_calibration_target_names();
+  EXPECT_GE(names.size(), 7u);
+  EXPECT_NE(std::find(names.begin(), names.end(), "extreme"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "quad"), names.end());
+  const Fdp& broad = target("broad");
+  EXPECT_EQ(broad.points.size(), 84u);
+  EXPECT_TRUE(broad.has_texture());
+  // The shapes differ from the default head.
+  EXPECT_GT((broad.point({3, 5})->position - *head().feature_point({3, 5})).norm(), 0.5);
+  auto bad = builtin_calibration_target("martian");
+  ASSERT_FALSE(bad);
+  EXPECT_TRUE(has(bad.error().message, "targets: broad, narrow")) << bad.error().message;
+}
+
+}  // namespace
+}  // namespace fae
