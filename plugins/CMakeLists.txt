@@ -12,6 +12,7 @@ foreach(kernel
   add_subdirectory(rbf_kernel/${kernel})
   if(FAE_BUILD_TESTS AND FAE_PLUGIN_MODE STREQUAL "module")
     add_dependencies(framework_test fae_plugin_${kernel}_module)  # the RBF interpolation tests
+    add_dependencies(calibration_test fae_plugin_${kernel}_module)
   endif()
 endforeach()
 add_subdirectory(fit/symmetry)
