@@ -14,3 +14,9 @@ target_link_libraries(weighting_bench PRIVATE fae::framework fae_plugin_fae_boun
 
 add_executable(sinks_bench sinks_bench.cpp)
 target_link_libraries(sinks_bench PRIVATE fae::sinks benchmark::benchmark)
+
+add_executable(calibration_bench calibration_bench.cpp)
+target_link_libraries(calibration_bench PRIVATE fae::framework fae::builtins benchmark::benchmark)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  target_compile_definitions(calibration_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()

@@ -7,7 +7,7 @@ suite: calibration
 cases:
   - id: feature_points_exact
     check: calibration_exact
-    what: every calibrated feature point equals its target
+    what: every calibrated feature point equals its target (but those on a rigid part holding several that disagree, reported)
     tolerance: 1.0e-6                # head heights
 
   - id: random_subsets
@@ -29,7 +29,7 @@ cases:
 
   - id: rigid_parts_rigid
     check: calibration_rigid
-    what: rigid parts keep their shape (a similarity of the neutral part; a translation when they hold at most one point sent)
+    what: rigid parts only move (every vertex by one translation)
     tolerance: 1.0e-6                # head heights
 
   - id: texture_exact_fold_free

@@ -97,6 +97,11 @@ std::string describe(const CalibrationReport& r) {
                      r.fapu_after.es0, r.fapu_after.ens0, r.fapu_after.mns0, r.fapu_after.mw0,
                      r.fapu_after.irisd0);
   for (const auto& line : r.rigid) out += "rigid " + line + "\n";
+  if (!r.inexact.empty()) {
+    std::string ids;
+    for (const auto& id : r.inexact) ids.append(ids.empty() ? "" : ", ").append(id.str());
+    out += fmt::format("on rigid parts, not exact: {} (within {:.3g} head heights)\n", ids, r.rigid_max_miss);
+  }
   if (r.textured)
     out += fmt::format("texture: {} level{}, largest miss {:.3g}, {} UV folds\n", r.texture_levels,
                        r.texture_levels == 1 ? "" : "s", r.texture_max_miss, r.uv_folds);

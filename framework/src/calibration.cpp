@@ -134,10 +134,11 @@ Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
     }
     if (worst >= 0) {
       const FdpPoint& p = fdp.points[static_cast<std::size_t>(worst)];
-      return make_error(ErrorCode::out_of_range,
-                        fmt::format("{}: feature point {} at {} is far outside the head: {:.4g} from where the "
-                                    "other points put it, expected within half the head's height ({:.4g})",
-                                    where(fdp, p), p.id.str(), vec(p.position), worst_r, worst_limit));
+      return make_error(
+          ErrorCode::out_of_range,
+          fmt::format("{}: feature point {} at {} is far outside the head: {:.4g} from where the "
+                      "other points put it, expected within half the head's height ({:.4g})",
+                      where(fdp, p), p.id.str(), vec(p.position), worst_r, worst_limit));
     }
   }
   return {};
@@ -208,6 +209,7 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   };
 
   // Rigid parts: one translation each.
+  std::vector<std::string> rigid_inexact;  // feature points on parts that cannot meet them all
   for (RigidPart& part : m.rigid_parts) {
     if (!part.rigid) {
       auto dp = displacement_at(part.pivot);
@@ -230,46 +232,35 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
         to.emplace_back(fdp.points[static_cast<std::size_t>(i)].position);
       }
     }
-    // p -> scale * R * (p - a) + b: a translation for none or one point; for two, the turn
-    // and uniform scale taking one segment onto the other; for more, the least-squares
-    // similarity (exact when the points allow it).
-    Eigen::Matrix3d rs = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d a = part.pivot, b = part.pivot;
+    // One translation: the displacement of the point it holds, the mean of those of several
+    // (which cannot all be met when they differ), or the field's at its pivot.
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
     std::string how;
     if (anchors.empty()) {
       auto dp = displacement_at(part.pivot);
       if (!dp) return dp.error().with_context(context);
-      b = part.pivot + *dp;
+      t = *dp;
       how = "translated by the displacement at its pivot";
-    } else if (anchors.size() == 1) {
-      a = from[0];
-      b = to[0];
-      how = "translated by the displacement of " + anchors[0];
-    } else if (anchors.size() == 2) {
-      const Eigen::Vector3d u = from[1] - from[0], w = to[1] - to[0];
-      a = from[0];
-      b = to[0];
-      if (u.norm() > 0 && w.norm() > 0)
-        rs = (w.norm() / u.norm()) * Eigen::Quaterniond::FromTwoVectors(u, w).toRotationMatrix();
-      how = fmt::format("turned and scaled by {:.6g} onto {}", w.norm() / std::max(u.norm(), 1e-300),
-                        fmt::join(anchors, ", "));
     } else {
-      Matrix f(static_cast<Eigen::Index>(from.size()), 3), g(f.rows(), 3);
-      for (Eigen::Index i = 0; i < f.rows(); ++i) {
-        f.row(i) = from[static_cast<std::size_t>(i)].transpose();
-        g.row(i) = to[static_cast<std::size_t>(i)].transpose();
+      for (std::size_t i = 0; i < anchors.size(); ++i) t += to[i] - from[i];
+      t /= double(anchors.size());
+      double spread = 0;
+      for (std::size_t i = 0; i < anchors.size(); ++i)
+        spread = std::max(spread, (to[i] - from[i] - t).norm());
+      how = anchors.size() == 1
+                ? "translated by the displacement of " + anchors[0]
+                : fmt::format("translated by the mean displacement of {}", fmt::join(anchors, ", "));
+      if (spread > options.tolerance * height) {
+        for (const auto& id : anchors) rigid_inexact.push_back(id);
+        report.notes.push_back(
+            fmt::format("rigid part {} holds feature points {} whose displacements differ (by up "
+                        "to {:.3g} from their mean): it is moved by their mean and stays rigid, "
+                        "so they land within that distance of their targets, not exactly",
+                        part.name, fmt::join(anchors, ", "), spread));
       }
-      double sc = 1;
-      const Eigen::Matrix4d tr = similarity(f, g, sc);
-      rs = tr.topLeftCorner<3, 3>();
-      a = Eigen::Vector3d::Zero();
-      b = tr.topRightCorner<3, 1>();
-      how = fmt::format("moved by the similarity (scale {:.6g}) that best fits {}", sc,
-                        fmt::join(anchors, ", "));
     }
-    for (int v : part.vertices)
-      m.mesh.V.row(v) = (rs * (model.mesh.V.row(v).transpose() - a) + b).transpose();
-    part.pivot = rs * (part.pivot - a) + b;
+    for (int v : part.vertices) m.mesh.V.row(v) = model.mesh.V.row(v) + t.transpose();
+    part.pivot += t;
     report.rigid.push_back(fmt::format("{}: {}, {} vertices", part.name, how, part.vertices.size()));
   }
   // Pivots kept in FAP parameters (the jaw's).
@@ -290,6 +281,11 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   for (Eigen::Index i = 0; i < n; ++i) {
     const FdpPoint& p = fdp.points[static_cast<std::size_t>(i)];
     const double miss = (m.mesh.V.row(model.vertex_of(p.id)).transpose() - p.position).norm() / height;
+    if (std::find(rigid_inexact.begin(), rigid_inexact.end(), p.id.str()) != rigid_inexact.end()) {
+      report.rigid_max_miss = std::max(report.rigid_max_miss, miss);
+      report.inexact.push_back(p.id);
+      continue;
+    }
     report.max_miss = std::max(report.max_miss, miss);
     if (miss > options.tolerance)
       return make_error(

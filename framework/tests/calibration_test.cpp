@@ -62,11 +62,14 @@ const Fdp& target(const std::string& name) {
   return cache[name] = t ? t->fdp : Fdp{};
 }
 
-double max_miss(const FaceModel& calibrated, const Fdp& fdp) {
+// Largest miss of the points sent, but those the report lists as on a rigid part that cannot
+// meet them all.
+double max_miss(const FaceModel& calibrated, const Fdp& fdp, const CalibrationReport& report = {}) {
   double worst = 0;
   for (const FdpPoint& p : fdp.points)
-    worst =
-        std::max(worst, (calibrated.mesh.V.row(calibrated.vertex_of(p.id)).transpose() - p.position).norm());
+    if (std::find(report.inexact.begin(), report.inexact.end(), p.id) == report.inexact.end())
+      worst = std::max(worst,
+                       (calibrated.mesh.V.row(calibrated.vertex_of(p.id)).transpose() - p.position).norm());
   return worst;
 }
 
@@ -231,7 +234,7 @@ TEST(Calibration, ExactOnEveryTarget) {
       auto r = calibrate(*model, t, options());
       ASSERT_TRUE(r) << name << ": " << r.error().message;
       const double h = head_height(model->mesh);
-      EXPECT_LE(max_miss(r->model, t), 1e-6 * h) << name;
+      EXPECT_LE(max_miss(r->model, t, r->report), 1e-6 * h) << name;
       EXPECT_LE(r->report.max_miss, 1e-6) << name;
       EXPECT_GT(r->report.levels, 1) << name;
       EXPECT_TRUE(r->model.mesh.V.allFinite());
@@ -251,7 +254,7 @@ TEST(Calibration, TheQuadHeadCalibratesToo) {
   for (const char* name : {"broad", "extreme"}) {
     auto r = calibrate(*quad, target(name), options());
     ASSERT_TRUE(r) << r.error().message;
-    EXPECT_LE(max_miss(r->model, target(name)), 1e-6 * head_height(quad->mesh));
+    EXPECT_LE(max_miss(r->model, target(name), r->report), 1e-6 * head_height(quad->mesh));
   }
 }
 
@@ -266,7 +269,7 @@ TEST(Calibration, RandomSubsetsFromThreePointsUpAreExact) {
     sub.texture_coordinates.clear();
     auto r = calibrate(head(), sub, options());
     ASSERT_TRUE(r) << size << ": " << r.error().message;
-    EXPECT_LE(max_miss(r->model, sub), 1e-6 * h) << size;
+    EXPECT_LE(max_miss(r->model, sub, r->report), 1e-6 * h) << size;
     if (size == 3) {
       bool noted = false;
       for (const auto& n : r->report.notes) noted |= has(n, "cannot carry an affine map");
@@ -284,7 +287,7 @@ TEST(Calibration, SingleLevelAndOtherKernels) {
     auto r = calibrate(head(), t, o);
     ASSERT_TRUE(r) << k << ": " << r.error().message;
     EXPECT_EQ(r->report.levels, 1) << k;
-    EXPECT_LE(max_miss(r->model, t), 1e-6 * h) << k;
+    EXPECT_LE(max_miss(r->model, t, r->report), 1e-6 * h) << k;
   }
   // A smooth compact kernel on one level spanning the face: an ill-conditioned system, an error
   // that says so (the reason for the multilevel scheme).
@@ -331,24 +334,25 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
       const RigidPart& before = head().rigid_parts[i];
       const RigidPart& after = r->model.rigid_parts[i];
       if (!before.rigid) continue;
-      // Pairwise distances keep one ratio (1 unless the part holds two points sent).
       const int a = before.vertices.front();
-      double ratio = -1, spread = 0;
-      for (int v : before.vertices) {
-        if (v == a) continue;
-        const double d0 = (head().mesh.V.row(v) - head().mesh.V.row(a)).norm();
-        const double d1 = (r->model.mesh.V.row(v) - r->model.mesh.V.row(a)).norm();
-        if (ratio < 0) ratio = d1 / d0;
-        spread = std::max(spread, std::abs(d1 - ratio * d0));
-      }
-      EXPECT_LE(spread, 1e-6 * h) << name << " " << before.name;
-      // The pivot moved with the part: the vertex nearest it keeps its offset (scaled).
-      const Eigen::Vector3d off0 = head().mesh.V.row(a).transpose() - before.pivot;
-      const Eigen::Vector3d off1 = r->model.mesh.V.row(a).transpose() - after.pivot;
-      EXPECT_NEAR(off1.norm(), ratio * off0.norm(), 1e-6 * h) << name << " " << before.name;
-      if (std::string(name) != "quad" && before.name.rfind("eye", 0) == 0) {
-        EXPECT_NEAR(ratio, 1.0, 1e-12);
-      }
+      const Eigen::Vector3d t = (r->model.mesh.V.row(a) - head().mesh.V.row(a)).transpose();
+      for (int v : before.vertices)
+        EXPECT_LE((r->model.mesh.V.row(v) - head().mesh.V.row(v) - t.transpose()).norm(), 1e-9 * h)
+            << name << " " << before.name;
+      EXPECT_LE((after.pivot - before.pivot - t).norm(), 1e-9 * h) << name << " " << before.name;
+    }
+    // The eyes hold one point each: exact. The quad head's teeth are taller than the built-in
+    // head's: 9.8 and 9.10 (9.9, 9.11) cannot both land on a rigid part, and are reported.
+    EXPECT_LE(r->report.max_miss, 1e-6);
+    if (std::string(name) == "quad") {
+      EXPECT_EQ(r->report.inexact.size(), 4u);
+      EXPECT_GT(r->report.rigid_max_miss, 1e-6);
+      bool noted = false;
+      for (const auto& n : r->report.notes)
+        noted |= has(n, "rigid part teeth_upper holds feature points 9.8, 9.10");
+      EXPECT_TRUE(noted);
+    } else {
+      EXPECT_TRUE(r->report.inexact.empty()) << name;
     }
   }
 }

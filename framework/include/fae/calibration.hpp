@@ -4,10 +4,12 @@
 // rho) + p(x) (p linear: the global affine part), fitted multilevel at the model's feature
 // points x_j with D(x_j) = y_j - x_j, moves every vertex x to x + D(x); rigid parts (eyeballs,
 // teeth, ...) are translated as a whole by D at their pivot (or at the one transmitted feature
-// point they hold; turned and uniformly scaled onto two, so both land exactly) and never
-// distorted. Optionally the model gets texture coordinates: the FDP's
-// projection of the reshaped model, warped by a 2D RBF so the feature points land on the FDP's
-// texture coordinates (fae/texture_calibration.hpp). Model units; the frame of fae/mesh.hpp.
+// point they hold, or the mean of several) and never distorted: when a rigid part holds several
+// transmitted points whose displacements differ (the quad head's teeth are taller than the
+// built-in head's), those points cannot all land and are reported instead (inexact). Optionally the model
+// gets texture coordinates: the FDP's projection of the reshaped model, warped by a 2D RBF so the feature
+// points land on the FDP's texture coordinates (fae/texture_calibration.hpp). Model units; the frame of
+// fae/mesh.hpp.
 #include <memory>
 #include <span>
 #include <string>
@@ -40,6 +42,10 @@ struct CalibrationReport {
   int levels = 0;                  // levels of the geometry fit
   std::vector<std::string> notes;  // fallbacks taken (constant polynomial, one level, ...), in order
   double max_miss = 0;             // largest |new position - target| of a transmitted point, head heights
+  // Transmitted points on rigid parts holding several whose displacements differ: not exact by
+  // design (the part stays rigid), excluded from max_miss; their largest miss, head heights.
+  std::vector<FeaturePointId> inexact;
+  double rigid_max_miss = 0;
   std::vector<std::string> rigid;  // one line per rigid part: how it was moved
   int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees
   Fapu fapu_before, fapu_after;

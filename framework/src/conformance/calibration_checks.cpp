@@ -202,7 +202,6 @@ Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
     if (!o) return o.error();
-    o->tolerance = 1;  // measured here
     for (const auto& [spec, model] : setup.models)
       for (const Fdp& t : setup.targets) {
         auto r = calibrate(model, t, *o);
@@ -211,9 +210,16 @@ Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
           line(c, subject, false, r.error().message);
           continue;
         }
+        std::string rigid;
+        for (const auto& id : r->report.inexact) rigid.append(" ").append(id.str());
         line(c, subject, r->report.max_miss <= tol,
-             fmt::format("{} points, largest miss {:.3g} head heights (at most {:.3g}), {} levels",
-                         r->report.points, r->report.max_miss, tol, r->report.levels));
+             fmt::format("{} points, largest miss {:.3g} head heights (at most {:.3g}), {} levels{}",
+                         r->report.points, r->report.max_miss, tol, r->report.levels,
+                         rigid.empty()
+                             ? std::string()
+                             : fmt::format("; on rigid parts that cannot meet them all (not counted):{}, "
+                                           "within {:.3g}",
+                                           rigid, r->report.rigid_max_miss)));
       }
   }
   return {};
@@ -227,7 +233,6 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
     if (!o) return o.error();
-    o->tolerance = 1;
     for (const auto& [spec, model] : setup.models)
       for (const Fdp& t : {setup.targets[5], setup.targets[6]}) {
         std::mt19937 rng(seed);
@@ -356,29 +361,23 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
           continue;
         }
         const double h = r->report.head_height;
-        double worst = 0;
+        double worst = 0, largest = 0;
         int parts = 0;
-        std::string scales;
         for (const RigidPart& part : model.rigid_parts) {
-          if (!part.rigid || part.vertices.size() < 2) continue;
+          if (!part.rigid || part.vertices.empty()) continue;
           ++parts;
-          Eigen::MatrixXd a(3, static_cast<Eigen::Index>(part.vertices.size())), b(a.rows(), a.cols());
-          for (Eigen::Index i = 0; i < a.cols(); ++i) {
-            a.col(i) = model.mesh.V.row(part.vertices[static_cast<std::size_t>(i)]).transpose();
-            b.col(i) = r->model.mesh.V.row(part.vertices[static_cast<std::size_t>(i)]).transpose();
-          }
-          const Eigen::Matrix4d s = Eigen::umeyama(a, b, true);
-          const double scale = std::cbrt(s.topLeftCorner<3, 3>().determinant());
-          for (Eigen::Index i = 0; i < a.cols(); ++i)
-            worst = std::max(
-                worst, (s.topLeftCorner<3, 3>() * a.col(i) + s.topRightCorner<3, 1>() - b.col(i)).norm() / h);
-          if (std::abs(scale - 1) > 1e-9) scales += fmt::format(" {} x{:.4f}", part.name, scale);
+          // One translation: every vertex moved by the first one's displacement.
+          const int v0 = part.vertices.front();
+          const Eigen::RowVector3d t = r->model.mesh.V.row(v0) - model.mesh.V.row(v0);
+          largest = std::max(largest, t.norm());
+          for (int v : part.vertices)
+            worst = std::max(worst, (r->model.mesh.V.row(v) - model.mesh.V.row(v) - t).norm() / h);
         }
         line(c, subject, worst <= tol,
              fmt::format(
-                 "{} rigid parts; largest departure from a similarity {:.3g} head heights (at most {:.3g}); "
-                 "scaled:{}",
-                 parts, worst, tol, scales.empty() ? " none" : scales));
+                 "{} rigid parts each moved by one translation (largest {:.3g}): largest departure {:.3g} "
+                 "head heights (at most {:.3g})",
+                 parts, largest, worst, tol));
       }
   }
   return {};

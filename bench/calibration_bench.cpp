@@ -1,0 +1,147 @@
+// Calibration cost (docs/benchmarks.md, Calibration): fae::calibrate() on the built-in head
+// against its vertex count (1k .. 1M) and the number of feature points sent, per kernel;
+// geometry alone, and with the texture warp. The head and the target are made outside the loop.
+//   build/bench/calibration_bench --benchmark_filter=Vertices
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "fae/builtin_plugins.hpp"
+#include "fae/calibration.hpp"
+#include "fae/calibration_targets.hpp"
+#include "fae/head.hpp"
+#include "fae/registry.hpp"
+
+namespace {
+
+const fae::Registry& registry() {
+  static fae::Registry* r = [] {
+    auto* reg = new fae::Registry();
+    (void)fae::add_builtin_plugins(*reg);
+#ifdef FAE_DEFAULT_PLUGIN_DIR  // a module build: no built-ins
+    (void)reg->load_directory(FAE_DEFAULT_PLUGIN_DIR);
+#endif
+    return reg;
+  }();
+  return *r;
+}
+
+[[noreturn]] void die(const fae::Error& e) {
+  std::fprintf(stderr, "%s\n", e.message.c_str());
+  std::abort();
+}
+
+const fae::FaceModel& head(int vertices) {
+  static std::map<int, fae::FaceModel> cache;
+  auto it = cache.find(vertices);
+  if (it != cache.end()) return it->second;
+  fae::HeadOptions o;
+  o.vertices = vertices;
+  auto h = fae::build_head(o);
+  if (!h) die(h.error());
+  return cache[vertices] = std::move(*h);
+}
+
+const fae::Fdp& target() {
+  static const fae::Fdp fdp = [] {
+    auto t = fae::builtin_calibration_target("extreme");
+    if (!t) die(t.error());
+    return t->fdp;
+  }();
+  return fdp;
+}
+
+fae::CalibrationOptions options(const std::vector<std::string>& kernels, bool multilevel, bool texture) {
+  fae::CalibrationOptions o;
+  if (auto r = fae::use_kernels(o, registry(), kernels); !r) die(r.error());
+  o.multilevel = multilevel;
+  o.texture = texture;
+  return o;
+}
+
+void run(benchmark::State& state, const fae::FaceModel& model, const fae::Fdp& fdp,
+         const fae::CalibrationOptions& o) {
+  int levels = 0;
+  for (auto _ : state) {
+    auto r = fae::calibrate(model, fdp, o);
+    if (!r) die(r.error());
+    levels = r->report.levels;
+    benchmark::DoNotOptimize(r->model.mesh.V.data());
+  }
+  state.counters["vertices"] = double(model.mesh.V.rows());
+  state.counters["levels"] = levels;
+}
+
+// Vertices: all 84 points, geometry only.
+void Vertices(benchmark::State& state, std::vector<std::string> kernels, bool multilevel) {
+  run(state, head(static_cast<int>(state.range(0))), target(), options(kernels, multilevel, false));
+}
+// Feature points sent (a fixed random subset of that size), 10k vertices.
+void Points(benchmark::State& state, std::vector<std::string> kernels, bool multilevel) {
+  fae::Fdp sub = target();
+  std::mt19937 rng(3);
+  std::shuffle(sub.points.begin(), sub.points.end(), rng);
+  sub.points.resize(static_cast<std::size_t>(state.range(0)));
+  sub.texture_coordinates.clear();
+  run(state, head(10000), sub, options(kernels, multilevel, false));
+}
+// With the texture warp.
+void Textured(benchmark::State& state) {
+  run(state, head(static_cast<int>(state.range(0))), target(), options({"wu_c4", "wu_c2"}, true, true));
+}
+
+const std::vector<std::string> kDefault{"wu_c4", "wu_c2"};
+
+BENCHMARK_CAPTURE(Vertices, default_multilevel, kDefault, true)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Vertices, wendland_c2_multilevel, std::vector<std::string>{"wendland_c2"}, true)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Vertices, wu_c0_single, std::vector<std::string>{"wu_c0"}, false)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Vertices, linear_single, std::vector<std::string>{"linear"}, false)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Vertices, thin_plate_single, std::vector<std::string>{"thin_plate"}, false)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Points, default_multilevel, kDefault, true)
+    ->Arg(4)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(84)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Points, linear_single, std::vector<std::string>{"linear"}, false)
+    ->Arg(4)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(84)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(Textured)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
