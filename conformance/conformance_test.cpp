@@ -21,13 +21,14 @@ std::vector<Param> params() {
   for (const std::string& name : conformance_profiles()) {
     auto profile = load_conformance_profile(name);
     if (!profile) continue;
-    for (const auto& c : profile->cases) {
-      if (name == "calibration") {  // the weighting matters only to its Simple cases: the profile's
-        out.push_back({name, c.id, profile->weighting});
-        continue;
-      }
-      for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"}) out.push_back({name, c.id, w});
+    if (name == "calibration") {
+      // One test for the whole suite: every case builds the seven target heads first (about 8 s),
+      // so one process runs them all. The weighting matters only to its Simple cases.
+      out.push_back({name, "", profile->weighting});
+      continue;
     }
+    for (const auto& c : profile->cases)
+      for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"}) out.push_back({name, c.id, w});
   }
   return out;
 }
@@ -45,7 +46,7 @@ TEST_P(Conformance, CasePasses) {
   auto profile = load_conformance_profile(p.profile);
   ASSERT_TRUE(profile) << profile.error().message;
   ConformanceOptions options;
-  options.cases = {p.case_id};
+  if (!p.case_id.empty()) options.cases = {p.case_id};
   options.weightings = {p.weighting};
   options.corpus_dir = testing::corpus_dir();
   auto report = run_conformance(registry, *profile, options, [](const ConformanceLine& l) {
@@ -57,7 +58,8 @@ TEST_P(Conformance, CasePasses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Suites, Conformance, ::testing::ValuesIn(params()), [](const auto& info) {
-  return info.param.profile + "_" + info.param.case_id + "_" + info.param.weighting;
+  return info.param.profile + "_" + (info.param.case_id.empty() ? "all_cases" : info.param.case_id) + "_" +
+         info.param.weighting;
 });
 
 TEST(ConformanceProfiles, LoadAndNameTheirKinds) {

@@ -157,10 +157,8 @@ int run_fdp_extract(const HostOptions& host, const FdpExtractOptions& options) {
 }
 
 int run_fdp_targets(const HostOptions&) {
-  for (const std::string& name : builtin_calibration_target_names()) {
-    auto t = builtin_calibration_target(name);
-    fmt::print("{:<10} {}\n", name, t ? t->description : t.error().message);
-  }
+  for (const std::string& name : builtin_calibration_target_names())
+    fmt::print("{:<10} {}\n", name, builtin_calibration_target_description(name));
   return kOk;
 }
 

@@ -57,6 +57,12 @@ std::vector<std::string> builtin_calibration_target_names() {
   return out;
 }
 
+std::string builtin_calibration_target_description(const std::string& name) {
+  for (const TargetInfo& t : kTargets)
+    if (name == t.name) return t.description;
+  return {};
+}
+
 Expected<CalibrationTarget> builtin_calibration_target(const std::string& name, int vertices) {
   for (const TargetInfo& t : kTargets) {
     if (name != t.name) continue;

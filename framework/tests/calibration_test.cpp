@@ -228,7 +228,8 @@ TEST(Calibration, DegenerateFdpsAreClearErrors) {
 // ---- the calibrator ------------------------------------------------------------------------
 
 TEST(Calibration, ExactOnEveryTarget) {
-  for (const std::string& name : builtin_calibration_target_names())
+  // Four of the seven here (the conformance suite runs them all): building a target head takes a second.
+  for (const std::string name : {"broad", "long_nose", "extreme", "quad"})
     for (const FaceModel* model : {&head()}) {
       const Fdp& t = target(name);
       auto r = calibrate(*model, t, options());
@@ -436,6 +437,7 @@ TEST(TextureCalibration, PointsOnOneTexturePointAreAnError) {
 TEST(CalibrationTargets, AtLeastSixShapesAndTheQuadHead) {
   const auto names = builtin_calibration_target_names();
   EXPECT_GE(names.size(), 7u);
+  for (const auto& n : names) EXPECT_FALSE(builtin_calibration_target_description(n).empty()) << n;
   EXPECT_NE(std::find(names.begin(), names.end(), "extreme"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "quad"), names.end());
   const Fdp& broad = target("broad");

@@ -20,6 +20,8 @@ struct CalibrationTarget {
 
 // The names, in order: broad, narrow, long_nose, close_set, full_lips, extreme, quad.
 std::vector<std::string> builtin_calibration_target_names();
+// Its one-line description (empty for an unknown name), without building it.
+std::string builtin_calibration_target_description(const std::string& name);
 // One target; `vertices` is the resolution of the head it is measured on (the feature points
 // barely depend on it). Errors: an unknown name (the list is in the message).
 Expected<CalibrationTarget> builtin_calibration_target(const std::string& name, int vertices = 2000);

@@ -159,30 +159,37 @@ Expected<bool> Runner::run_calibration(const ConformanceCase& c) {
 
 namespace {
 
-// What every calibration check needs: the models and the targets, loaded once per runner.
+// What every calibration check needs: the models and the targets.
 struct Setup {
   std::vector<std::pair<std::string, FaceModel>> models;
   std::vector<Fdp> targets;
 };
 
-}  // namespace
-
-#define FAE_CALIBRATION_SETUP()                                         \
-  Setup setup;                                                          \
-  for (const auto& spec : models()) {                                   \
-    Diagnostics diag;                                                   \
-    auto m = load_model_source(spec, diag);                             \
-    if (!m) return m.error().with_context("conformance model " + spec); \
-    setup.models.emplace_back(spec, std::move(*m));                     \
-  }                                                                     \
-  for (const std::string& name : builtin_calibration_target_names()) {  \
-    if (!targets_.count(name)) {                                        \
-      auto t = builtin_calibration_target(name);                        \
-      if (!t) return t.error();                                         \
-      targets_[name] = std::move(t->fdp);                               \
-    }                                                                   \
-    setup.targets.push_back(targets_[name]);                            \
+// Loaded once per runner: models into `models` (by spec), targets into `targets` (by name).
+Expected<Setup> make_setup(const std::vector<std::string>& specs, std::map<std::string, FaceModel>& models,
+                           std::map<std::string, Fdp>& targets) {
+  Setup setup;
+  for (const auto& spec : specs) {
+    if (!models.count(spec)) {
+      Diagnostics diag;
+      auto m = load_model_source(spec, diag);
+      if (!m) return m.error().with_context("conformance model " + spec);
+      models[spec] = std::move(*m);
+    }
+    setup.models.emplace_back(spec, models[spec]);
   }
+  for (const std::string& name : builtin_calibration_target_names()) {
+    if (!targets.count(name)) {
+      auto t = builtin_calibration_target(name);
+      if (!t) return t.error();
+      targets[name] = std::move(t->fdp);
+    }
+    setup.targets.push_back(targets[name]);
+  }
+  return setup;
+}
+
+}  // namespace
 
 namespace {
 
@@ -197,7 +204,9 @@ Expected<CalibrationOptions> options_for(const Registry& registry, const std::ve
 }  // namespace
 
 Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
@@ -226,7 +235,9 @@ Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
   const auto seed = static_cast<unsigned>(c.number("seed", 1));
   const int min_size = static_cast<int>(c.number("min_size", 3));
@@ -268,7 +279,9 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const double max_fraction = c.number("max_inverted_fraction", 0);
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
@@ -292,7 +305,9 @@ Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const auto ti = static_cast<std::size_t>(
       std::clamp<double>(c.number("target_index", 5), 0, double(setup.targets.size() - 1)));
   const Fdp& t = setup.targets[ti];
@@ -347,7 +362,9 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
@@ -384,7 +401,9 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_texture(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
   const int max_folds = static_cast<int>(c.number("max_folds", 0));
   for (const auto& ks : kernel_sets()) {
@@ -415,7 +434,9 @@ Expected<void> Runner::calibration_texture(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   auto simple = load_conformance_profile("simple");
   if (!simple) return simple.error();
   std::vector<std::size_t> which;
@@ -476,7 +497,9 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_degenerate(const ConformanceCase& c) {
-  FAE_CALIBRATION_SETUP();
+  auto setup_or = make_setup(models(), prepared_, targets_);
+  if (!setup_or) return setup_or.error();
+  const Setup& setup = *setup_or;
   for (const auto& [spec, model] : setup.models) {
     const Fdp good = extract_fdp(model);
     CalibrationOptions o;

@@ -79,7 +79,8 @@ class Runner {
   const ConformanceOptions& options_;
   std::function<void(ConformanceLine)> emit_;
   std::map<std::string, std::unique_ptr<Subject>> subjects_;
-  // Models made by a check (calibrated ones), by spec: subject() takes them before loading, and
+  // Models a check made or loaded (calibrated ones, and the ones they started from), by spec:
+  // subject() takes them before loading, and
   // models() returns model_override_ when it is set.
   std::map<std::string, FaceModel> prepared_;
   std::vector<std::string> model_override_;
