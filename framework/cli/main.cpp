@@ -54,18 +54,23 @@ int main(int argc, char** argv) {
   dec->add_option("--height", decode.height, "Picture height")->check(CLI::Range(16, 4096));
   dec->add_option("--frames", decode.max_frames, "Decode at most N frames")->check(CLI::PositiveNumber);
 
-  dec->add_option("--fdp", decode.fdp,
-                  "Calibrate the model to this FDP (file, or target:NAME) first; rules are made on the result");
+  dec->add_option(
+      "--fdp", decode.fdp,
+      "Calibrate the model to this FDP (file, or target:NAME) first; rules are made on the result");
 
-  auto* fdp = app.add_subcommand("fdp", "Facial definition parameters: extract them, list the built-in targets");
+  auto* fdp =
+      app.add_subcommand("fdp", "Facial definition parameters: extract them, list the built-in targets");
   fdp->require_subcommand(1);
   fdp->fallthrough();
   FdpExtractOptions extract;
-  auto* fx = fdp->add_subcommand("extract", "Write the FDP (every feature point) of a model or a built-in target");
-  fx->add_option("MODEL", extract.model, "Semantics file, builtin[:VERTICES[:SHAPE]] or quad (default: builtin)");
+  auto* fx =
+      fdp->add_subcommand("extract", "Write the FDP (every feature point) of a model or a built-in target");
+  fx->add_option("MODEL", extract.model,
+                 "Semantics file, builtin[:VERTICES[:SHAPE]] or quad (default: builtin)");
   fx->add_option("--target", extract.target, "A built-in calibration target instead (fae fdp targets)")
       ->type_name("NAME");
-  fx->add_option("--vertices", extract.vertices, "Resolution of the target's head")->check(CLI::Range(500, 4000000));
+  fx->add_option("--vertices", extract.vertices, "Resolution of the target's head")
+      ->check(CLI::Range(500, 4000000));
   fx->add_option("--texture-size", extract.texture_size,
                  "Pixels of the target's texture picture (written beside the FDP as .png; 0: none)")
       ->check(CLI::Range(0, 8192));
@@ -77,11 +82,15 @@ int main(int argc, char** argv) {
   ca->add_option("--model", cal.model, "Semantics file, or builtin[:VERTICES[:SHAPE]], or quad")
       ->capture_default_str();
   ca->add_option("--fdp", cal.fdp, "FDP file (docs/calibration.md), or target:NAME")->required();
-  ca->add_option("-o,--output", cal.output_dir, "Output directory (model.yaml, head.obj, texture)")->required();
-  ca->add_option("--kernel", cal.settings.kernels, "RBF kernel plugin(s), coarse to fine (default: wu_c4 wu_c2)")
+  ca->add_option("-o,--output", cal.output_dir, "Output directory (model.yaml, head.obj, texture)")
+      ->required();
+  ca->add_option("--kernel", cal.settings.kernels,
+                 "RBF kernel plugin(s), coarse to fine (default: wu_c4 wu_c2)")
       ->type_name("ID");
-  auto* levels_opt = ca->add_option("--levels", cal.settings.levels, "At most N levels")->check(CLI::PositiveNumber);
-  ca->add_flag("--single-level", cal.settings.single_level, "One level through every point")->excludes(levels_opt);
+  auto* levels_opt =
+      ca->add_option("--levels", cal.settings.levels, "At most N levels")->check(CLI::PositiveNumber);
+  ca->add_flag("--single-level", cal.settings.single_level, "One level through every point")
+      ->excludes(levels_opt);
   ca->add_flag("!--no-texture", cal.settings.texture, "Ignore the FDP's texture coordinates");
   ca->add_option("--support-factor", cal.settings.support_factor,
                  "Support of level 0 in fill distances of its points")
