@@ -71,6 +71,11 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const std::string&
                                       const HostOptions& host, const CalibrateSettings& settings) {
   auto fdp = load_fdp_source(fdp_spec);
   if (!fdp) return fdp.error();
+  return calibrate_model(model, *fdp, host, settings);
+}
+
+Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, const HostOptions& host,
+                                      const CalibrateSettings& settings) {
   Registry registry;
   for (const auto& e : setup_registry(registry, host))
     if (!host.quiet) fmt::print(stderr, "fae: warning: {}\n", e.message);
@@ -83,7 +88,7 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const std::string&
   options.texture = settings.texture;
   options.support_factor = settings.support_factor;
   options.coarsest_size = settings.coarsest_size;
-  return calibrate(model, *fdp, options);
+  return calibrate(model, fdp, options);
 }
 
 std::string describe(const CalibrationReport& r) {
@@ -170,7 +175,12 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options) {
     print_error(model.error());
     return exit_code(model.error());
   }
-  auto result = calibrate_model(*model, options.fdp, host, options.settings);
+  auto fdp = load_fdp_source(options.fdp);
+  if (!fdp) {
+    print_error(fdp.error());
+    return exit_code(fdp.error());
+  }
+  auto result = calibrate_model(*model, *fdp, host, options.settings);
   if (!result) {
     print_error(result.error());
     return exit_code(result.error());
@@ -186,8 +196,7 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options) {
   // The texture goes beside the model: the FDP's image copied, or a grid made for a built-in target.
   std::string texture_note;
   if (result->report.textured) {
-    auto fdp = load_fdp_source(options.fdp);
-    if (fdp && !fdp->texture_path().empty()) {
+    if (!fdp->texture_path().empty()) {
       const std::filesystem::path to = dir / ("texture" + fdp->texture_path().extension().string());
       std::filesystem::copy_file(fdp->texture_path(), to, std::filesystem::copy_options::overwrite_existing,
                                  ec);
@@ -198,7 +207,7 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options) {
         return kBadInput;
       }
       texture_note = to.string();
-    } else if (fdp && options.fdp.rfind(kTargetPrefix, 0) == 0) {
+    } else if (options.fdp.rfind(kTargetPrefix, 0) == 0) {
       const std::filesystem::path to = dir / "texture.png";
       if (auto r = write_png(target_texture(*fdp, 512), to); !r) {
         print_error(r.error());

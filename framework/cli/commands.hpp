@@ -109,6 +109,8 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options);
 Expected<Fdp> load_fdp_source(const std::string& spec);
 Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
                                       const HostOptions& host, const CalibrateSettings& settings = {});
+Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, const HostOptions& host,
+                                      const CalibrateSettings& settings = {});
 std::string describe(const CalibrationReport& report);
 
 }  // namespace fae::cli

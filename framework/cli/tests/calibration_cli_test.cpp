@@ -80,7 +80,8 @@ TEST(CalibrationCli, CalibrateWritesAModelThatChecksAndDecodes) {
         << p.id.str();
 
   auto check = fae("model check " + dir + "/model.yaml");
-  EXPECT_TRUE(has(check.out, "FAPU")) << check.out;
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_TRUE(has(check.out, "model check passed")) << check.out;
   auto render = fae("render " + dir + "/model.yaml --texture " + dir +
                     "/texture.png --width 64 --height 64 -o " + dir + "/front.png");
   EXPECT_EQ(render.code, 0) << render.out;
