@@ -175,9 +175,21 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
     d.row(i) = p.position.transpose() - x.row(i);
   }
 
+  // Scale-free kernels (r, r^2 log r, r^3): every level spans the same space as one level through
+  // all the points, where the interpolant is unique, so the levels would only add rounding.
+  bool multilevel = options.multilevel;
+  std::vector<std::string> early_notes;
+  if (multilevel && std::all_of(options.kernels.begin(), options.kernels.end(), [](const auto& k) {
+        return k && std::string_view(k->family()) == "polyharmonic";
+      })) {
+    multilevel = false;
+    early_notes.push_back(
+        "polyharmonic kernel: one level through every point (finer levels span the same space, where the "
+        "interpolant is unique)");
+  }
   MultilevelRbfOptions mo;
-  mo.kernels = options.multilevel ? options.kernels : std::vector{options.kernels.front()};
-  mo.max_levels = options.multilevel ? options.max_levels : 1;
+  mo.kernels = multilevel ? options.kernels : std::vector{options.kernels.front()};
+  mo.max_levels = multilevel ? options.max_levels : 1;
   mo.coarsest_size = std::max(1, options.coarsest_size);
   mo.support_factor = options.support_factor;
   mo.polynomial.polynomial_degree = 1;
@@ -188,7 +200,8 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   auto field = calibration::fit_field(x, d, mo);
   if (!field) return field.error().with_context(context);
   report.levels = field->levels();
-  report.notes = field->notes;
+  report.notes = early_notes;
+  report.notes.insert(report.notes.end(), field->notes.begin(), field->notes.end());
 
   // Every vertex, then the pivots.
   const Matrix vertices = model.mesh.V;

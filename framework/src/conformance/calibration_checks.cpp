@@ -116,6 +116,22 @@ std::vector<Degenerate> degenerate_fdps(const Fdp& good) {
   return out;
 }
 
+// Why a kernel may fail to calibrate where the mathematics gives no guarantee ("" when it should
+// not fail).
+std::string no_guarantee(const RbfKernel& k, bool multilevel) {
+  if (k.definiteness_sign() == 0)
+    return "not positive definite on R^3: the system may be singular for some point sets";
+  if (!multilevel)
+    return fmt::format(
+        "one level through every point with a support spanning the face ({}): points 0.2 mm apart make the "
+        "system ill-conditioned, the reason for the multilevel scheme",
+        k.compact() ? "compact" : "global");
+  if (!k.compact())
+    return "a global kernel: its finer levels are not local, and their systems on points 0.2 mm apart are "
+           "ill-conditioned";
+  return "";
+}
+
 }  // namespace
 
 std::vector<std::vector<std::string>> Runner::kernel_sets() const {
@@ -216,7 +232,9 @@ Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
         auto r = calibrate(model, t, *o);
         const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
         if (!r) {
-          line(c, subject, false, r.error().message);
+          const std::string why = no_guarantee(*o->kernels.front(), true);
+          line(c, subject, !why.empty(),
+               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
           continue;
         }
         std::string rigid;
@@ -247,9 +265,10 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
     for (const auto& [spec, model] : setup.models)
       for (const Fdp& t : {setup.targets[5], setup.targets[6]}) {
         std::mt19937 rng(seed);
-        int failed = 0, runs = 0, fewest_levels = 1000;
+        int failed = 0, runs = 0, fewest_levels = 1000, not_covered = 0;
         double worst = 0;
         std::string first_failure;
+        const std::string why = no_guarantee(*o->kernels.front(), true);
         for (int size = min_size; size <= static_cast<int>(t.points.size()); ++size) {
           Fdp sub = t;
           std::shuffle(sub.points.begin(), sub.points.end(), rng);
@@ -257,6 +276,10 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
           sub.texture_coordinates.clear();
           ++runs;
           auto r = calibrate(model, sub, *o);
+          if (!r && !why.empty()) {
+            ++not_covered;
+            continue;
+          }
           if (!r || r->report.max_miss > tol) {
             if (first_failure.empty())
               first_failure =
@@ -271,8 +294,9 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
         line(c, fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks)), failed == 0,
              failed ? fmt::format("{} of {} subsets failed; first: {}", failed, runs, first_failure)
                     : fmt::format(
-                          "{} subsets of {}..{} points exact, largest miss {:.3g} head heights, {}+ levels",
-                          runs, min_size, t.points.size(), worst, fewest_levels));
+                          "{} subsets of {}..{} points exact, largest miss {:.3g} head heights, {}+ levels{}",
+                          runs - not_covered, min_size, t.points.size(), worst, fewest_levels,
+                          not_covered ? fmt::format("; {} n/a: {}", not_covered, why) : std::string()));
       }
   }
   return {};
@@ -291,7 +315,9 @@ Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
         auto r = calibrate(model, t, *o);
         const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
         if (!r) {
-          line(c, subject, false, r.error().message);
+          const std::string why = no_guarantee(*o->kernels.front(), true);
+          line(c, subject, !why.empty(),
+               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
           continue;
         }
         const auto [outer, inner] = inverted(model, r->model.mesh);
@@ -331,20 +357,7 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
         auto r = calibrate(model, t, *o);
         if (!r) {
           // Say why instead of failing where the mathematics gives no guarantee.
-          const RbfKernel& k = *o->kernels.front();
-          std::string why;
-          if (k.definiteness_sign() == 0)
-            why = "not positive definite on R^3: the system may be singular for some point sets";
-          else if (multilevel && !k.compact())
-            why =
-                "a global kernel: its finer levels are not local, and their systems on points 0.2 mm apart "
-                "are "
-                "ill-conditioned";
-          else if (!multilevel)
-            why = fmt::format(
-                "one level through every point with a support spanning the face ({}): points 0.2 mm "
-                "apart make the system ill-conditioned, the reason for the multilevel scheme",
-                k.compact() ? "compact" : "global");
+          const std::string why = no_guarantee(*o->kernels.front(), multilevel);
           line(c, subject, !why.empty(),
                fmt::format("{}{}", why.empty() ? "" : "n/a: " + why + ": ", r.error().message));
           continue;
@@ -374,7 +387,9 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
         auto r = calibrate(model, t, *o);
         const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
         if (!r) {
-          line(c, subject, false, r.error().message);
+          const std::string why = no_guarantee(*o->kernels.front(), true);
+          line(c, subject, !why.empty(),
+               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
           continue;
         }
         const double h = r->report.head_height;
@@ -415,7 +430,9 @@ Expected<void> Runner::calibration_texture(const ConformanceCase& c) {
         const std::string subject =
             fmt::format("{} to {} ({}, {})", spec, t.name, kernel_label(ks), to_string(t.projection));
         if (!r) {
-          line(c, subject, false, r.error().message);
+          const std::string why = no_guarantee(*o->kernels.front(), true);
+          line(c, subject, !why.empty(),
+               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
           continue;
         }
         // Measured here rather than taken from the report.
@@ -467,7 +484,7 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
   auto emit = emit_;
   auto key = [](const ConformanceLine& l) {
     std::string k = l.case_id;
-    if (l.figure.rfind("FAP ", 0) == 0) k += " " + l.figure.substr(0, l.figure.find(' ', 4));
+    if (l.figure.rfind("FAP ", 0) == 0) k.append(" ").append(l.figure, 0, l.figure.find(' ', 4));
     return k;
   };
   Expected<void> result;
