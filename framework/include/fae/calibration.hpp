@@ -1,15 +1,16 @@
 #pragma once
 // The calibration block (FAE paper §3.2, docs/calibration.md): reshape a face model so that its
-// feature points land on those of an FDP. A displacement field D(x) = sum_j w_j phi(|x - x_j| /
-// rho) + p(x) (p linear: the global affine part), fitted multilevel at the model's feature
-// points x_j with D(x_j) = y_j - x_j, moves every vertex x to x + D(x); rigid parts (eyeballs,
-// teeth, ...) are translated as a whole by D at their pivot (or at the one transmitted feature
-// point they hold, or the mean of several) and never distorted: when a rigid part holds several
-// transmitted points whose displacements differ (the quad head's teeth are taller than the
-// built-in head's), those points cannot all land and are reported instead (inexact). Optionally the model
-// gets texture coordinates: the FDP's projection of the reshaped model, warped by a 2D RBF so the feature
-// points land on the FDP's texture coordinates (fae/texture_calibration.hpp). Model units; the frame of
-// fae/mesh.hpp.
+// feature points land on those of an FDP. A displacement field D = A + R, A the least-squares
+// affine map of the model's feature points x_j onto the transmitted y_j (the global part) and R a
+// multilevel RBF, sum_j w_j phi(|x - x_j| / rho), of what A leaves, so that D(x_j) = y_j - x_j
+// exactly; every vertex x moves to x + D(x). Rigid parts (eyeballs, teeth, ...) move as a whole by
+// one translation — the displacement of the transmitted point they hold, the mean of several, or
+// D at their pivot — and are never distorted; when a part holds several points whose
+// displacements differ (the quad head's teeth are taller than the built-in head's) those points
+// cannot all land and are reported (CalibrationReport::inexact). Optionally the model gets
+// texture coordinates: the FDP's projection of the reshaped model, warped by a 2D field of the
+// same kind so the feature points land on the FDP's texture coordinates
+// (fae/texture_calibration.hpp). Model units; the frame of fae/mesh.hpp.
 #include <memory>
 #include <span>
 #include <string>
@@ -27,12 +28,13 @@ struct CalibrationOptions {
   // Kernels coarse to fine by level (the last repeats); for a single level the first is used.
   std::vector<std::shared_ptr<const RbfKernel>> kernels;
   std::vector<std::string> kernel_ids;  // their plugin ids, for messages (set by use_kernels)
-  bool multilevel = true;               // false: one level through every transmitted point
-  int max_levels = 0;                   // > 0: at most this many levels
-  int coarsest_size = 8;                // points of level 0 (farthest-point thinning)
-  double support_factor = 4;            // rho_0 = support_factor * the fill distance of level 0
-  bool texture = true;                  // give the model texture coordinates when the FDP has them
-  // Largest allowed miss at a transmitted point, in head heights (the model's vertical extent).
+  bool multilevel = true;     // false: one level through every point (always so for polyharmonic kernels)
+  int max_levels = 0;         // > 0: at most this many levels
+  int coarsest_size = 8;      // points of level 0 (farthest-point thinning)
+  double support_factor = 4;  // rho_0 = support_factor * the fill distance of level 0
+  bool texture = true;        // give the model texture coordinates when the FDP has them
+  // Largest allowed miss at a transmitted point, in head heights (the model's vertical extent);
+  // also how far apart the displacements of a rigid part's points may be before they are inexact.
   double tolerance = 1e-6;
 };
 
