@@ -358,13 +358,26 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
   }
 }
 
-TEST(Calibration, TheJawPivotParameterFollows) {
-  auto r = calibrate(head(), target("extreme"), options());
+TEST(Calibration, PivotsFollowTheField) {
+  // An affine FDP: the field is that affine map everywhere, so the jaw's pivot parameters and the
+  // tongue's pivot (a body that is not rigid) must be mapped by it exactly.
+  Eigen::Matrix3d a;
+  a << 1.05, 0, 0.02, 0, 0.9, 0, -0.03, 0.01, 1.1;
+  const Eigen::Vector3d b(-1, 4, 2);
+  Fdp fdp = extract_fdp(head());
+  for (auto& p : fdp.points) p.position = a * p.position + b;
+  auto r = calibrate(head(), fdp, options());
   ASSERT_TRUE(r) << r.error().message;
   const Params& before = head().fap[3].params;
   const Params& after = r->model.fap[3].params;
-  ASSERT_TRUE(before.count("pivot_y") && after.count("pivot_y"));
-  EXPECT_NE(before.at("pivot_z"), after.at("pivot_z"));
+  ASSERT_TRUE(before.count("pivot_x") && after.count("pivot_x"));
+  const Eigen::Vector3d p0(before.at("pivot_x"), before.at("pivot_y"), before.at("pivot_z"));
+  const Eigen::Vector3d p1(after.at("pivot_x"), after.at("pivot_y"), after.at("pivot_z"));
+  EXPECT_LE((p1 - (a * p0 + b)).norm(), 1e-9);
+  const RigidPart* tongue0 = head().rigid_part("tongue");
+  const RigidPart* tongue1 = r->model.rigid_part("tongue");
+  ASSERT_TRUE(tongue0 && tongue1 && !tongue0->rigid);
+  EXPECT_LE((tongue1->pivot - (a * tongue0->pivot + b)).norm(), 1e-9);
 }
 
 // ---- texture -----------------------------------------------------------------------------
