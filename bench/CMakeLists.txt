@@ -20,3 +20,9 @@ target_link_libraries(animation_bench PRIVATE fae::framework fae::builtins bench
 if(FAE_PLUGIN_MODE STREQUAL "module")
   target_compile_definitions(animation_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
 endif()
+
+add_executable(calibration_bench calibration_bench.cpp)
+target_link_libraries(calibration_bench PRIVATE fae::framework fae::builtins benchmark::benchmark)
+if(FAE_PLUGIN_MODE STREQUAL "module")
+  target_compile_definitions(calibration_bench PRIVATE FAE_DEFAULT_PLUGIN_DIR="${FAE_PLUGIN_OUTPUT_DIR}")
+endif()

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "fae/calibration.hpp"
+#include "fae/fdp.hpp"
 #include "host.hpp"
 
 namespace fae::cli {
@@ -20,6 +22,7 @@ int run_inspect(const HostOptions& host, const InspectOptions& options);
 
 struct DecodeOptions {
   std::string model = "builtin";
+  std::string fdp;  // calibrate the model to this FDP first (a file or target:NAME)
   std::string fap = "builtin";  // a FAP stream, or the built-in sequence
   std::string format;
   std::optional<double> fps;
@@ -74,5 +77,40 @@ struct ConformanceCommandOptions {
   bool failures_only = false;
 };
 int run_conformance_command(const HostOptions& host, const ConformanceCommandOptions& options);
+
+struct FdpExtractOptions {
+  std::string model = "builtin";
+  std::string target;      // a built-in calibration target instead of a model
+  int vertices = 2000;     // resolution of the target's head
+  int texture_size = 512;  // pixels of the target's texture picture written beside the FDP; 0: none
+  std::string output;
+};
+int run_fdp_extract(const HostOptions& host, const FdpExtractOptions& options);
+int run_fdp_targets(const HostOptions& host);
+
+// How `fae calibrate` and `fae decode --fdp` calibrate.
+struct CalibrateSettings {
+  std::vector<std::string> kernels;  // rbf_kernel ids coarse to fine; empty: kDefaultCalibrationKernels
+  int levels = 0;                    // > 0: at most this many levels
+  bool single_level = false;
+  bool texture = true;
+  double support_factor = 4;  // rho_0 in fill distances of level 0
+  int coarsest_size = 8;
+};
+struct CalibrateOptions {
+  std::string model = "builtin";
+  std::string fdp;
+  std::string output_dir;
+  CalibrateSettings settings;
+};
+int run_calibrate(const HostOptions& host, const CalibrateOptions& options);
+
+// An FDP file, or "target:NAME" (a built-in calibration target, fae/calibration_targets.hpp).
+Expected<Fdp> load_fdp_source(const std::string& spec);
+Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
+                                      const HostOptions& host, const CalibrateSettings& settings = {});
+Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, const HostOptions& host,
+                                      const CalibrateSettings& settings = {});
+std::string describe(const CalibrationReport& report);
 
 }  // namespace fae::cli

@@ -8,6 +8,7 @@
 #include "fae/animator.hpp"
 #include "fae/conformance.hpp"
 #include "fae/face_model.hpp"
+#include "fae/fdp.hpp"
 #include "fae/rule_generation.hpp"
 #include "fae/sound_range.hpp"
 
@@ -79,11 +80,29 @@ class Runner {
   Expected<void> viseme_blend(const ConformanceCase& c);
   Expected<void> expression_blend(const ConformanceCase& c);
 
+  // The Calibration profile's checks (calibration_checks.cpp); false when c is not one of them.
+  Expected<bool> run_calibration(const ConformanceCase& c);
+  Expected<void> calibration_exact(const ConformanceCase& c);
+  Expected<void> calibration_subsets(const ConformanceCase& c);
+  Expected<void> calibration_inversion(const ConformanceCase& c);
+  Expected<void> calibration_distortion(const ConformanceCase& c);
+  Expected<void> calibration_rigid(const ConformanceCase& c);
+  Expected<void> calibration_texture(const ConformanceCase& c);
+  Expected<void> calibration_simple(const ConformanceCase& c);
+  Expected<void> calibration_degenerate(const ConformanceCase& c);
+  std::vector<std::vector<std::string>> kernel_sets() const;
+
   const Registry& registry_;
   const ConformanceProfile& profile_;
   const ConformanceOptions& options_;
   std::function<void(ConformanceLine)> emit_;
   std::map<std::string, std::unique_ptr<Subject>> subjects_;
+  // Models a check made or loaded (calibrated ones, and the ones they started from), by spec:
+  // subject() takes them before loading, and
+  // models() returns model_override_ when it is set.
+  std::map<std::string, FaceModel> prepared_;
+  std::vector<std::string> model_override_;
+  std::map<std::string, Fdp> targets_;  // built-in calibration targets made so far, by name
 };
 
 Soundness soundness(const Subject& s, std::span<const float> positions, const FapValues& values);

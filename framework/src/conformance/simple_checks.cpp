@@ -152,6 +152,7 @@ Runner::Runner(const Registry& registry, const ConformanceProfile& profile, cons
     : registry_(registry), profile_(profile), options_(options), emit_(std::move(emit)) {}
 
 std::vector<std::string> Runner::models() const {
+  if (!model_override_.empty()) return model_override_;
   return !options_.models.empty() ? options_.models : profile_.models;
 }
 
@@ -176,7 +177,8 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   s->model_spec = spec;
   s->weighting = weighting;
   Diagnostics diag;
-  auto model = load_model_source(spec, diag);
+  auto prepared = prepared_.find(spec);
+  auto model = prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
   if (!model) return model.error().with_context("conformance model " + spec);
   s->model = std::move(*model);
   RuleOptions ro;
@@ -319,6 +321,9 @@ Expected<void> Runner::run(const ConformanceCase& c) {
   if (c.check == "hold") return hold(c);
   if (c.check == "viseme_blend") return viseme_blend(c);
   if (c.check == "expression_blend") return expression_blend(c);
+  auto calibration = run_calibration(c);
+  if (!calibration) return calibration.error();
+  if (*calibration) return {};
   return make_error(ErrorCode::not_found, fmt::format("conformance case {}: no check '{}'", c.id, c.check));
 }
 
