@@ -40,7 +40,7 @@ cases:
 
   - id: simple_on_calibrated
     check: calibration_simple
-    what: the Simple suite's neutral, translation, outside-domain and sweep cases pass on calibrated models wherever they pass on the model before calibration
+    what: the Simple suite's neutral, translation, rotation, outside-domain and sweep cases pass on calibrated models
     targets: [5, 6]                  # extreme, quad
 
   - id: degenerate_fdps_rejected

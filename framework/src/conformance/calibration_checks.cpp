@@ -476,40 +476,20 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
       prepared_[name] = std::move(r->model);
       specs.push_back(name);
     }
-  // The Simple cases on the models as they are and calibrated: calibration must not make a case
-  // fail that passes on the model it started from.
-  std::vector<std::string> bases;
-  for (const auto& [spec, model] : setup.models) bases.push_back(spec);
-  std::vector<ConformanceLine> base_lines, calibrated_lines;
+  // The Simple cases that measure one model's rules, on the calibrated models.
+  std::vector<ConformanceLine> calibrated_lines;
   auto emit = emit_;
-  auto key = [](const ConformanceLine& l) {
-    std::string k = l.case_id;
-    if (l.figure.rfind("FAP ", 0) == 0) k.append(" ").append(l.figure, 0, l.figure.find(' ', 4));
-    return k;
-  };
   Expected<void> result;
-  for (int pass = 0; pass < 2 && result; ++pass) {
-    model_override_ = pass == 0 ? bases : specs;
-    auto& into = pass == 0 ? base_lines : calibrated_lines;
-    emit_ = [&](ConformanceLine l) { into.push_back(std::move(l)); };
-    for (const ConformanceCase& sc : simple->cases)
-      // Not rotation_is_exact: its 1e-6 rad bound fails on the uncalibrated built-in head already
-      // (float positions); on a calibrated head of another size the same rounding lands either side.
-      if (sc.check == "neutral" || sc.check == "translation" || sc.check == "outside_domain" ||
-          sc.check == "sweep")
-        if (result = run(sc); !result) break;
-  }
+  model_override_ = specs;
+  emit_ = [&](ConformanceLine l) { calibrated_lines.push_back(std::move(l)); };
+  for (const ConformanceCase& sc : simple->cases)
+    if (sc.check == "neutral" || sc.check == "translation" || sc.check == "rotation" ||
+        sc.check == "outside_domain" || sc.check == "sweep")
+      if (result = run(sc); !result) break;
   emit_ = emit;
   model_override_.clear();
   if (!result) return result;
-  for (const ConformanceLine& l : calibrated_lines) {
-    const std::string base_spec = l.subject.substr(0, l.subject.find('>'));
-    bool base_failed = false;
-    for (const ConformanceLine& b : base_lines)
-      if (!b.pass && key(b) == key(l) && b.subject.rfind(base_spec + " ", 0) == 0) base_failed = true;
-    line(c, l.case_id + " on " + l.subject, l.pass || base_failed,
-         l.pass || !base_failed ? l.figure : l.figure + " (fails on the uncalibrated " + base_spec + " too)");
-  }
+  for (const ConformanceLine& l : calibrated_lines) line(c, l.case_id + " on " + l.subject, l.pass, l.figure);
   return {};
 }
 
