@@ -22,7 +22,7 @@ int run_inspect(const HostOptions& host, const InspectOptions& options);
 
 struct DecodeOptions {
   std::string model = "builtin";
-  std::string fdp;  // calibrate the model to this FDP first (a file or target:NAME)
+  std::string fdp;              // calibrate the model to this FDP first (a file or target:NAME)
   std::string fap = "builtin";  // a FAP stream, or the built-in sequence
   std::string format;
   std::optional<double> fps;

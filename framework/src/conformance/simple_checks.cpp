@@ -178,7 +178,8 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   s->weighting = weighting;
   Diagnostics diag;
   auto prepared = prepared_.find(spec);
-  auto model = prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
+  auto model =
+      prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
   if (!model) return model.error().with_context("conformance model " + spec);
   s->model = std::move(*model);
   RuleOptions ro;
