@@ -37,8 +37,12 @@ const Built& head(bool lip_contact = true) {
     EXPECT_TRUE(rules) << rules.error().message;
     return Built{std::move(*model), std::move(*rules)};
   };
-  static const Built with = make(true), without = make(false);
-  return lip_contact ? with : without;
+  if (lip_contact) {
+    static const Built with = make(true);
+    return with;
+  }
+  static const Built without = make(false);
+  return without;
 }
 
 Eigen::Vector3d at(const std::vector<float>& p, int v) {
