@@ -97,6 +97,20 @@ Eigen::Quaternionf turn(const Eigen::Vector3f& axis, float angle) {
 
 }  // namespace
 
+// Turns vertex v by R about the pass's pivot: the local stage adds the turn of its neutral
+// position, the other stages turn where it is.
+inline void Animator::turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, float* o, const float* p0,
+                                  std::size_t v) noexcept {
+  float* q = o + v * 3;
+  if (c.stage == RuleStage::local) {
+    const Eigen::Vector3f r = Eigen::Map<const Eigen::Vector3f>(p0 + v * 3) - c.pivot;
+    Eigen::Map<Eigen::Vector3f>(q) += R * r - r;
+  } else {
+    Eigen::Map<Eigen::Vector3f> m(q);
+    m = c.pivot + R * (Eigen::Vector3f(m) - c.pivot);
+  }
+}
+
 void Animator::locate(const std::vector<float>& b, double F, int& base, double& offset) noexcept {
   const int K = static_cast<int>(b.size()) - 1;
   if (F <= b[0]) {
@@ -234,15 +248,7 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
           const float angle = at[i] + t * sl[i];
           if (angle == 0) continue;
           const Eigen::Matrix3f R = Eigen::AngleAxisf(angle, a).toRotationMatrix();
-          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
-          if (c.stage == RuleStage::local) {
-            const Eigen::Vector3f r =
-                Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
-            Eigen::Map<Eigen::Vector3f>(q) += R * r - r;
-          } else {
-            Eigen::Map<Eigen::Vector3f> m(q);
-            m = c.pivot + R * (Eigen::Vector3f(m) - c.pivot);
-          }
+          turn_vertex(c, R, o, p0, static_cast<std::size_t>(vs[i]));
         }
         break;
       }
@@ -279,15 +285,7 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
             const float h = 0.5f * s * theta, sh = std::sin(h);
             R = Eigen::Quaternionf(std::cos(h), sh * u.x(), sh * u.y(), sh * u.z()).toRotationMatrix();
           }
-          float* pq = o + static_cast<std::size_t>(vs[i]) * 3;
-          if (c.stage == RuleStage::local) {
-            const Eigen::Vector3f r =
-                Eigen::Map<const Eigen::Vector3f>(p0 + static_cast<std::size_t>(vs[i]) * 3) - c.pivot;
-            Eigen::Map<Eigen::Vector3f>(pq) += R * r - r;
-          } else {
-            Eigen::Map<Eigen::Vector3f> m(pq);
-            m = c.pivot + R * (Eigen::Vector3f(m) - c.pivot);
-          }
+          turn_vertex(c, R, o, p0, static_cast<std::size_t>(vs[i]));
         }
         break;
       }

@@ -50,6 +50,8 @@ class Animator {
     Eigen::Vector3f pivot;
   };
   static void locate(const std::vector<float>& borders, double value, int& interval, double& offset) noexcept;
+  static void turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, float* out, const float* neutral,
+                          std::size_t vertex) noexcept;
 
   std::vector<float> neutral_;
   std::vector<Compiled> passes_;
