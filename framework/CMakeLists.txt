@@ -71,11 +71,14 @@ add_library(fae_framework SHARED
   src/quad_head.cpp
   src/registry.cpp
   src/rule.cpp
+  src/joint_limit.cpp
+  src/lid_contact.cpp
   src/lip_contact.cpp
   src/rule_generation.cpp
   src/sound_range.cpp
   src/semantics.cpp
   src/texture_calibration.cpp
+  src/weight_families.cpp
 )
 add_library(fae::framework ALIAS fae_framework)
 target_include_directories(fae_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

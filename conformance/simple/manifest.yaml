@@ -41,10 +41,6 @@ cases:
   - id: corpus_files
     check: corpus
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
-    known_open: >-
-      FAPs sound alone fold the face together where their domains overlap or meet still skin
-      (a brow against the lid crease, a lip corner's inner and outer FAPs, jaw with lower lip,
-      tongue shift with thrust). Issue 4 stays open on it (docs/conformance.md).
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01

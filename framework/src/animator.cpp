@@ -183,9 +183,14 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
       break;
     }
   if (rules.lip_contact.knots.size() <= LipContact::kMaxKnots) lip_contact_ = rules.lip_contact;
+  lid_contact_ = rules.lid_contact;
+  joints_ = rules.joints;
 }
 
-void Animator::animate(const FapValues& values, std::span<float> out) const noexcept {
+void Animator::animate(const FapValues& sent, std::span<float> out) const noexcept {
+  FapValues values = sent;
+  joints_.apply(values);
+  lid_contact_.apply(values);
   std::copy(neutral_.begin(), neutral_.end(), out.begin());
   float* o = out.data();
   const float* p0 = neutral_.data();
@@ -293,7 +298,10 @@ void Animator::animate(const FapValues& values, std::span<float> out) const noex
   }
 }
 
-MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& values) {
+MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& sent) {
+  FapValues values = sent;
+  rules.joints.apply(values);
+  rules.lid_contact.apply(values);
   MatrixX3d V = neutral.V;
   MatrixX3d local = MatrixX3d::Zero(V.rows(), 3);
   for (RuleStage stage : {RuleStage::rigid_parts, RuleStage::local, RuleStage::head}) {

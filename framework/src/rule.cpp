@@ -53,13 +53,13 @@ namespace {
 void hold_side(Rule& rule, float limit, int side) {
   std::vector<float>& b = rule.borders;
   const std::size_t e = static_cast<std::size_t>(rule.entry_size());
-  if (std::find(b.begin(), b.end(), limit) == b.end()) {
-    // Split the interval holding the limit (an outer one when the limit is beyond the borders):
-    // both halves keep its entries.
+  // Splits the interval holding x (an outer one when x is beyond the borders): both halves keep
+  // its entries.
+  auto split = [&](float x) {
     const int K = rule.intervals();
     const int k =
-        std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), limit) - b.begin()) - 1, 0, K - 1);
-    b.insert(std::upper_bound(b.begin(), b.end(), limit), limit);
+        std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), x) - b.begin()) - 1, 0, K - 1);
+    b.insert(std::upper_bound(b.begin(), b.end(), x), x);
     const std::size_t ku = static_cast<std::size_t>(k);
     if (rule.separable()) {
       rule.profile.insert(rule.profile.begin() + static_cast<std::ptrdiff_t>(ku), rule.profile[ku]);
@@ -74,7 +74,13 @@ void hold_side(Rule& rule, float limit, int side) {
       }
       rule.table = std::move(table);
     }
-  }
+  };
+  // An outer interval extends to infinity, whatever its outer border: a limit beyond the
+  // borders gets a border beyond it too, so that an interval lies wholly past the limit.
+  if (side > 0 ? limit > b.back() : limit < b.front())
+    split(limit), split(limit + side * std::max(1.0f, std::abs(limit)));
+  else if (std::find(b.begin(), b.end(), limit) == b.end())
+    split(limit);
   // Zero the intervals past the limit.
   const int K = rule.intervals();
   for (int k = 0; k < K; ++k) {

@@ -9,6 +9,7 @@
 #include "fae/movement.hpp"
 #include "fae/semantics.hpp"
 #include "fae/sound_range.hpp"
+#include "fae/weight_families.hpp"
 #include "fae/weighting.hpp"
 
 namespace fae {
@@ -23,34 +24,23 @@ bool is_rigid_body(const FaceModel& model, const std::vector<int>& domain) {
   return false;
 }
 
-// A lip corner's inner and outer FAPs of one axis (6/53, 7/54, 12/59, 13/60) split the corner
-// instead of adding up there: along the line from the inner corner point (2.4 or 2.5) to the
-// outer one (8.3 or 8.4), a vertex's share s goes smoothly from 0 at the inner point to 1 at
-// the outer one (held beyond); the inner FAP keeps (1 - s) of its weight, the outer s. Each
-// stays exact at its own point; sent together with one value they move the corner by it.
-void share_lip_corners(const FaceModel& model, std::array<std::vector<float>, kFapCount + 1>& w) {
-  struct Pair {
-    int inner, outer;
-    FeaturePointId inner_point, outer_point;
-  };
-  const Pair pairs[] = {
-      {6, 53, {2, 4}, {8, 3}}, {12, 59, {2, 4}, {8, 3}}, {7, 54, {2, 5}, {8, 4}}, {13, 60, {2, 5}, {8, 4}}};
-  for (const Pair& p : pairs) {
-    const auto a = model.feature_point(p.inner_point), b = model.feature_point(p.outer_point);
-    if (!a || !b || (*b - *a).squaredNorm() <= 0) continue;
-    const Eigen::Vector3d ab = *b - *a;
-    auto share = [&](int v) {
-      const double t =
-          std::clamp((model.mesh.V.row(v).transpose() - *a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      return t * t * (3 - 2 * t);
-    };
-    for (int n : {p.inner, p.outer}) {
-      const auto& dom = model.fap[static_cast<std::size_t>(n)].domain;
-      auto& wn = w[static_cast<std::size_t>(n)];
-      if (wn.size() != dom.size()) continue;
-      for (std::size_t i = 0; i < dom.size(); ++i)
-        wn[i] *= static_cast<float>(n == p.inner ? 1 - share(dom[i]) : share(dom[i]));
-    }
+// A FAP that moves one side of the face along x (a brow's squeeze, a lip corner's stretch, a
+// cheek's puff, a nostril's stretch) leaves the midline where it is: its weights fall smoothly
+// to 0 at the midline (the x of 7.1, else 0) over half the feature point's distance from it.
+// Two squeezes sent together then meet at the midline instead of crossing it.
+void keep_midline(const FaceModel& model, int fap, int fp_vertex, const std::vector<int>& domain,
+                  std::vector<float>& weights) {
+  if (fap_info(fap).axis() != 0) return;
+  const auto top = model.feature_point({7, 1});
+  const double x0 = top ? top->x() : 0.0;
+  const double side = model.mesh.V(fp_vertex, 0) - x0;
+  if (side == 0) return;
+  for (int v : domain)
+    if ((model.mesh.V(v, 0) - x0) * side < 0) return;  // both sides: the FAP moves the midline too
+  const double band = 0.5 * std::abs(side);
+  for (std::size_t i = 0; i < domain.size(); ++i) {
+    const double t = std::min(1.0, std::abs(model.mesh.V(domain[i], 0) - x0) / band);
+    weights[i] *= static_cast<float>(t * t * (3 - 2 * t));
   }
 }
 
@@ -190,7 +180,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   std::map<std::string, std::unique_ptr<Weighting>> weightings;
   std::vector<Rule> rules;
 
-  // Pass 1: every FAP's weights; then a lip corner's inner and outer FAPs share it.
+  // Pass 1: every FAP's weights; then families of FAPs share where their domains overlap.
   std::array<std::vector<float>, kFapCount + 1> all_weights;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
@@ -219,9 +209,10 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       const WeightingInput in{model.mesh, adjacency, n, fp_vertex, s.domain, s.bounds, s.params};
       if (auto r = w->compute(in, weights); !r)
         return r.error().with_context(fmt::format("FAP {} {}: weighting {}", n, info.name, weighting_id));
+      keep_midline(model, n, fp_vertex, s.domain, weights);
     }
   }
-  share_lip_corners(model, all_weights);
+  share_families(model, all_weights);
 
   // Pass 2: each FAP's rule from its weighted domain.
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
@@ -273,12 +264,17 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     if (auto ok = check_rule(*rule, n, movement_id, set.vertex_count); !ok) return ok.error();
     if (sound_mesh) {
       SoundRangeOptions so;
-      so.range = info.default_range_fapu();
+      // Twice the default range is swept (streams send more than the default: the corpus has
+      // depress_chin at -793 of 420); the rule holds beyond what was swept.
+      so.range = 2 * info.default_range_fapu();
       so.max_strain = options.max_strain;
       const auto sound = sound_range(*rule, *sound_mesh, so);
-      hold_outside(*rule,
-                   sound[0] > -so.range ? std::max(rule->low, static_cast<float>(sound[0])) : rule->low,
-                   sound[1] < so.range ? std::min(rule->high, static_cast<float>(sound[1])) : rule->high);
+      const double k = options.sound_margin;
+      auto end = [&](double sound_end) {
+        return sound_end == 0 || std::abs(sound_end) >= so.range ? sound_end : k * sound_end;
+      };
+      hold_outside(*rule, std::max(rule->low, static_cast<float>(end(sound[0]))),
+                   std::min(rule->high, static_cast<float>(end(sound[1]))));
     } else {
       hold_outside(*rule, rule->low, rule->high);
     }
@@ -289,6 +285,19 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
                    [](const Rule& a, const Rule& b) { return a.stage < b.stage; });
   set.rules = std::move(rules);
   if (options.lip_contact) set.lip_contact = make_lip_contact(model);
+  if (sound_mesh) {
+    JointOptions jo;
+    jo.max_strain = options.max_strain;
+    set.joints = make_joint_limits(set.rules, *sound_mesh, jo);
+  }
+  if (options.lid_contact) {
+    set.lid_contact = make_lid_contact(model);
+    for (LidContact::Eye& e : set.lid_contact.eyes)
+      for (const Rule& r : set.rules) {
+        if (r.fap == e.top) e.top_low = r.low, e.top_high = r.high;
+        if (r.fap == e.bottom) e.bottom_low = r.low, e.bottom_high = r.high;
+      }
+  }
   (void)diagnostics;
   return set;
 }

@@ -188,6 +188,21 @@ void SoundMesh::touched(const std::vector<std::int32_t>& vertices, std::vector<i
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
 }
 
+void SoundMesh::ring_vertices(const std::vector<int>& faces, std::vector<std::int32_t>& vertices) const {
+  vertices.clear();
+  auto add = [&](int f) {
+    for (int k = 0; k < 3; ++k) vertices.push_back(mesh_.F(f, k));
+  };
+  for (int f : faces) {
+    add(f);
+    for (int q = face_offsets_[static_cast<std::size_t>(f)];
+         q < face_offsets_[static_cast<std::size_t>(f) + 1]; ++q)
+      add(face_neighbours_[static_cast<std::size_t>(q)]);
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+}
+
 std::array<double, 2> sound_range(const Rule& rule, const SoundMesh& mesh, const SoundRangeOptions& o) {
   std::array<double, 2> out{-o.range, o.range};
   if (!(o.range > 0) || rule.vertices.empty()) return out;
@@ -227,6 +242,18 @@ std::array<double, 2> sound_range(const Rule& rule, const SoundMesh& mesh, const
         before = probe;
       } else {
         bad = mid;
+      }
+    }
+    // A fold can come and go between samples: [0, good] is walked again twice as densely,
+    // and ends before the first unsound value found.
+    SideWalk again(rule, side);
+    const int dense = 2 * o.samples;
+    const double last = good;
+    for (int k = 1; k <= dense; ++k) {
+      const double F = last * k / dense;
+      if (!sound_at(again, F)) {
+        good = last * (k - 1) / dense;
+        break;
       }
     }
     out[side > 0 ? 1 : 0] = good;

@@ -1,5 +1,5 @@
-// The animator against the plain reference, rules held beyond their sound range, lip contact
-// and the lids an eyeball thrust carries.
+// The animator against the plain reference, rules held beyond their sound range, lip and lid
+// contact, the lids an eyeball thrust carries, weight families, the midline and joint limits.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,6 +113,15 @@ TEST(SoundRange, StopsWhereTheFaceFolds) {
     apply_rule_reference(r, std::clamp(F, range[0], range[1]), want);
     EXPECT_NEAR(a(4, 0), want(4, 0), 1e-6) << "F = " << F;
   }
+  // A limit beyond the outer borders (whose intervals extend to infinity) holds too.
+  Rule far = r;
+  hold_outside(far, -25.0f, 20.0f);
+  for (double F : {-60.0, -25.0, -12.0, 15.0, 20.0, 50.0}) {
+    MatrixX3d a = grid.V, want = grid.V;
+    apply_rule_reference(far, F, a);
+    apply_rule_reference(r, std::clamp(F, -25.0, 20.0), want);
+    EXPECT_NEAR(a(4, 0), want(4, 0), 1e-6) << "F = " << F;
+  }
   // The strain bound: an edge may not stretch past 1 + max_strain.
   o.max_strain = 0.25;
   EXPECT_LE(sound_range(r, sound, o)[1], 0.25 + 1e-6);
@@ -124,12 +133,15 @@ TEST(GeneratedRules, HoldWithinTheirSoundRange) {
   for (const Rule& r : b.rules.rules) {
     ASSERT_LE(r.low, 0.0f);
     ASSERT_GE(r.high, 0.0f);
+    // Every rule holds somewhere: at most twice the default range is swept.
     const double R = fap_info(r.fap).default_range_fapu();
-    MatrixX3d edge = b.model.mesh.V, beyond = b.model.mesh.V;
-    if (std::isfinite(r.high) && r.high < R) {
-      apply_rule_reference(r, r.high, edge);
-      apply_rule_reference(r, R, beyond);
-      EXPECT_LT((edge - beyond).cwiseAbs().maxCoeff(), 1e-9) << "FAP " << r.fap << " beyond its high";
+    EXPECT_LE(r.high, 2 * R) << "FAP " << r.fap;
+    EXPECT_GE(r.low, -2 * R) << "FAP " << r.fap;
+    for (double limit : {double(r.low), double(r.high)}) {
+      MatrixX3d edge = b.model.mesh.V, beyond = b.model.mesh.V;
+      apply_rule_reference(r, limit, edge);
+      apply_rule_reference(r, limit < 0 ? -5 * R : 5 * R, beyond);
+      EXPECT_LT((edge - beyond).cwiseAbs().maxCoeff(), 1e-9) << "FAP " << r.fap << " beyond " << limit;
     }
   }
 }
@@ -176,6 +188,112 @@ TEST(EyeballThrust, CarriesTheLids) {
   const int lid = b.model.vertex_of({3, 1});  // upper eyelid, left
   ASSERT_GE(lid, 0);
   EXPECT_GT(at(out, lid).z() - b.model.mesh.V(lid, 2), 0.25 * 150 * b.rules.fapu.es0 / 1024);
+}
+
+// A brow's raises sent together with one value move no vertex further than their feature
+// points move (their weights share the strongest one instead of adding up); each alone leaves
+// its siblings' feature points where they are.
+TEST(WeightFamilies, ShareInsteadOfAddingUp) {
+  const Built& b = head();
+  RuleSet rules = b.rules;
+  rules.joints = {};
+  const Animator animator(b.model.mesh, rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  const double v = 20, move = v * b.rules.fapu.ens0 / 1024;
+  FapValues together{};
+  for (int fap : {31, 33, 35}) together[std::size_t(fap)] = v;
+  animator.animate(together, out);
+  double furthest = 0;
+  for (std::size_t i = 0; i < animator.vertex_count(); ++i)
+    furthest = std::max(furthest, double(out[i * 3 + 1]) - b.model.mesh.V(Eigen::Index(i), 1));
+  EXPECT_LE(furthest, move * (1 + 1e-4));
+  EXPECT_GT(furthest, move * (1 - 1e-4));
+  for (int fap : {31, 33, 35}) {
+    FapValues alone{};
+    alone[std::size_t(fap)] = v;
+    animator.animate(alone, out);
+    for (int other : {31, 33, 35}) {
+      if (other == fap) continue;
+      const int p = b.model.vertex_of(fap_info(other).feature_point);
+      EXPECT_NEAR(at(out, p).y(), b.model.mesh.V(p, 1), 1e-6) << "FAP " << fap << " at " << other;
+    }
+  }
+}
+
+// A squeeze leaves the midline where it is: the two squeezes at their ends bring no vertex
+// across it, and the vertices nearest it hardly move.
+TEST(Midline, SqueezesDoNotCrossIt) {
+  const Built& b = head();
+  const Animator animator(b.model.mesh, b.rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  FapValues both{};
+  both[37] = both[38] = 2 * fap_info(37).default_range_fapu();
+  animator.animate(both, out);
+  const double x0 = b.model.feature_point({7, 1})->x();
+  for (int fap : {37, 38}) {
+    const double band = 0.5 * std::abs(b.model.feature_point(fap_info(fap).feature_point)->x() - x0);
+    for (int v : b.model.fap[std::size_t(fap)].domain) {
+      const double before = b.model.mesh.V(v, 0) - x0, after = at(out, v).x() - x0;
+      if (before == 0) continue;
+      EXPECT_GT(before * after, 0) << "FAP " << fap << " vertex " << v;
+      if (std::abs(before) < 0.1 * band) {
+        EXPECT_LT(std::abs(after - before), 0.05 * band) << "vertex " << v;
+      }
+    }
+  }
+}
+
+double lid_gap(const FaceModel& m, const std::vector<float>& p) {
+  return at(p, m.vertex_of({3, 1})).y() - at(p, m.vertex_of({3, 3})).y();
+}
+
+// The lids meet but do not cross; short of meeting, the contact does nothing.
+TEST(LidContact, LidsMeetButDoNotCross) {
+  const Built& b = head();
+  ASSERT_EQ(b.rules.lid_contact.eyes.size(), 2u);
+  const Animator animator(b.model.mesh, b.rules);
+  RuleSet free = b.rules;
+  free.lid_contact = {};
+  const Animator alone(b.model.mesh, free);
+  std::vector<float> out(animator.vertex_count() * 3), ref(out.size());
+  FapValues shut{};
+  shut[19] = 1080;
+  shut[21] = 600;
+  alone.animate(shut, ref);
+  EXPECT_LT(lid_gap(b.model, ref), -0.1 * b.rules.fapu.irisd0);  // without it they cross
+  animator.animate(shut, out);
+  EXPECT_NEAR(lid_gap(b.model, out), 0.0, 1e-3 * b.rules.fapu.irisd0);
+  FapValues half{};
+  half[19] = 400;
+  half[21] = 300;
+  animator.animate(half, out);
+  alone.animate(half, ref);
+  EXPECT_EQ(out, ref);
+}
+
+// A pair beyond its ray's reach is drawn back along the ray; values on an axis are left alone.
+TEST(JointLimits, DrawPairsBackAlongTheirRay) {
+  JointLimits::Joint j;
+  j.a = 31;
+  j.b = 37;
+  j.a_low = -100, j.a_high = 200, j.b_low = -50, j.b_high = 50;
+  j.reach.fill(1.0f);
+  j.reach[3 * JointLimits::kAngles + 1] = 0.5f;  // quadrant ++, 45 degrees
+  double a = 200, b = 50;
+  JointLimits::apply(j, a, b);
+  EXPECT_NEAR(a, 100, 1e-9);
+  EXPECT_NEAR(b, 25, 1e-9);
+  a = 80, b = 20;  // inside: (0.4, 0.4) of the ranges
+  JointLimits::apply(j, a, b);
+  EXPECT_EQ(a, 80);
+  EXPECT_EQ(b, 20);
+  a = 200, b = 0;
+  JointLimits::apply(j, a, b);
+  EXPECT_EQ(a, 200);
+  a = -100, b = -50;  // quadrant --: reach 1
+  JointLimits::apply(j, a, b);
+  EXPECT_EQ(a, -100);
+  EXPECT_EQ(b, -50);
 }
 
 }  // namespace

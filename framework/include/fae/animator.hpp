@@ -8,7 +8,8 @@
 // carries); the local stage adds each rule's displacement from the neutral position; the head
 // stage turns everything. A vertex a rotation moves with weight w between 0 and 1 turns by
 // w times the full turn, about the same axis. Lip contact (fae/lip_contact.hpp) runs between
-// the local and the head stage.
+// the local and the head stage; joint limits (fae/joint_limit.hpp)
+// and lid contact (fae/lid_contact.hpp) adjust the values first.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -57,6 +58,8 @@ class Animator {
   std::vector<Compiled> passes_;
   std::size_t first_head_pass_ = 0;  // where the head stage starts in passes_
   LipContact lip_contact_;
+  LidContact lid_contact_;
+  JointLimits joints_;
 };
 
 // The same result computed the plain way (double precision, rule by rule, exact angles): the

@@ -8,6 +8,8 @@
 
 #include "fae/diagnostics.hpp"
 #include "fae/face_model.hpp"
+#include "fae/joint_limit.hpp"
+#include "fae/lid_contact.hpp"
 #include "fae/lip_contact.hpp"
 #include "fae/registry.hpp"
 #include "fae/rule.hpp"
@@ -22,8 +24,12 @@ struct RuleOptions {
   // Each rule holds its effect beyond its sound range (fae/sound_range.hpp), found over the
   // FAP's default range; off, rules go wherever their movement takes them.
   bool hold_unsound = true;
-  double max_strain = 3;    // the sound range's bound on |edge length / neutral length - 1|
+  double max_strain = 3;  // the sound range's bound on |edge length / neutral length - 1|
+  // A rule holds at this fraction of its sound range's end (where that end is inside the
+  // default range): the head-room FAPs sent together need, each being sound only alone.
+  double sound_margin = 0.9;
   bool lip_contact = true;  // the lips meet but do not cross (fae/lip_contact.hpp)
+  bool lid_contact = true;  // an eye's lids meet but do not cross (fae/lid_contact.hpp)
 };
 
 inline constexpr const char* kDefaultWeighting = "fae_bounds";
@@ -34,6 +40,8 @@ struct RuleSet {
   Fapu fapu;
   std::size_t vertex_count = 0;
   LipContact lip_contact;  // applied after the local stage; empty when off
+  LidContact lid_contact;  // applied to the values before the rules; empty when off
+  JointLimits joints;      // likewise, before the lid contact; empty without hold_unsound
 };
 
 // Generates the rules of every FAP the model defines. FAPs that cannot be generated (a missing

@@ -29,6 +29,9 @@ class SoundMesh {
   // neighbours (whose fold test sums them), edges touching them.
   void touched(const std::vector<std::int32_t>& vertices, std::vector<int>& faces,
                std::vector<int>& edges) const;
+  // The vertices whose positions the fold test of `faces` reads: theirs and their
+  // neighbours' (sorted).
+  void ring_vertices(const std::vector<int>& faces, std::vector<std::int32_t>& vertices) const;
 
  private:
   const Mesh& mesh_;
@@ -43,7 +46,7 @@ class SoundMesh {
 struct SoundRangeOptions {
   double range = 0;       // FAP units: the sweep covers [-range, range]
   double max_strain = 3;  // see above
-  int samples = 16;       // values tried a side, evenly spaced
+  int samples = 32;       // values tried a side, evenly spaced
   int refinements = 8;    // bisections between the last sound and the first unsound value
 };
 

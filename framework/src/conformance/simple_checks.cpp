@@ -192,6 +192,8 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   {
     RuleSet alone = s->rules;
     alone.lip_contact = {};
+    alone.lid_contact = {};
+    alone.joints = {};
     s->rules_alone = std::make_unique<Animator>(s->model.mesh, alone);
   }
   const auto n = s->animator->neutral();
