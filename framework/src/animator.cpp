@@ -91,6 +91,25 @@ bool shared_scale(const Rule& r, std::vector<float>& profile, std::vector<float>
   return true;
 }
 
+// sin and cos of x by their series to x^9 and x^8, for |x| <= kSeriesReach (the first terms
+// left out are below 2e-8 there, under float's resolution near 1); the library's beyond.
+constexpr float kSeriesReach = 0.75f;
+inline float sin_series(float x, float x2) noexcept {
+  return x * (1 - x2 * (1.0f / 6) * (1 - x2 * (1.0f / 20) * (1 - x2 * (1.0f / 42) * (1 - x2 * (1.0f / 72)))));
+}
+inline float cos_series(float x2) noexcept {
+  return 1 - x2 * 0.5f * (1 - x2 * (1.0f / 12) * (1 - x2 * (1.0f / 30) * (1 - x2 * (1.0f / 56))));
+}
+inline void sin_cos(float x, float& s, float& c) noexcept {
+  if (std::abs(x) > kSeriesReach) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  s = sin_series(x, x * x);
+  c = cos_series(x * x);
+}
+
 Eigen::Quaternionf turn(const Eigen::Vector3f& axis, float angle) {
   return Eigen::Quaternionf(Eigen::AngleAxisf(angle, axis));
 }
@@ -274,23 +293,40 @@ void Animator::animate(const FapValues& sent, std::span<float> out) const noexce
           any = true;
         }
         if (!any) break;
-        const Eigen::Matrix3f full = q.toRotationMatrix();
-        // A vertex of scale s turns by s times the whole turn, about its axis (slerp from rest).
+        // A vertex of scale s turns by s times the whole turn theta about its axis u (slerp from
+        // rest), by Rodrigues: R r = r + sin(phi) u x r + (1 - cos(phi)) u x (u x r), phi = s theta,
+        // with sin(phi) = 2 sin(phi/2) cos(phi/2) and 1 - cos(phi) = 2 sin^2(phi/2).
         const float sin_half = q.vec().norm();
         const float theta = 2 * std::atan2(sin_half, q.w());
         const Eigen::Vector3f u =
             sin_half > 0 ? Eigen::Vector3f(q.vec() / sin_half) : Eigen::Vector3f::UnitX();
+        const float ux = u.x(), uy = u.y(), uz = u.z();
+        const float px = c.pivot.x(), py = c.pivot.y(), pz = c.pivot.z();
+        const bool local = c.stage == RuleStage::local;
+        const float* sc = c.scale.data();
+        // A vertex's a = sin(phi), b = 1 - cos(phi), then its turn about the pivot.
+        auto turn_one = [&](std::size_t i, float a, float b) {
+          const std::size_t v = static_cast<std::size_t>(vs[i]) * 3;
+          float* w = o + v;
+          const float* from = local ? p0 + v : w;
+          const float rx = from[0] - px, ry = from[1] - py, rz = from[2] - pz;
+          const float cx = uy * rz - uz * ry, cy = uz * rx - ux * rz, cz = ux * ry - uy * rx;
+          const float dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
+          w[0] += a * cx + b * dx;
+          w[1] += a * cy + b * dy;
+          w[2] += a * cz + b * dz;
+        };
+        const float a1 = 2 * sin_half * q.w(), b1 = 2 * sin_half * sin_half;  // s = 1: the whole turn
         for (std::size_t i = 0; i < n; ++i) {
-          const float s = c.scale[i];
+          const float s = sc[i];
           if (s == 0) continue;
-          Eigen::Matrix3f R;
           if (s == 1.0f) {
-            R = full;
-          } else {
-            const float h = 0.5f * s * theta, sh = std::sin(h);
-            R = Eigen::Quaternionf(std::cos(h), sh * u.x(), sh * u.y(), sh * u.z()).toRotationMatrix();
+            turn_one(i, a1, b1);
+            continue;
           }
-          turn_vertex(c, R, o, p0, static_cast<std::size_t>(vs[i]));
+          float sh = 0, ch = 1;
+          sin_cos(0.5f * s * theta, sh, ch);
+          turn_one(i, 2 * sh * ch, 2 * sh * sh);
         }
         break;
       }
