@@ -30,6 +30,18 @@ class TempDir {
 
 std::string read_file(const std::filesystem::path& file);
 
+// A shell command run to its end: its exit code (-1 when it did not exit) and what it wrote
+// to stdout and stderr together.
+struct CommandRun {
+  int code;
+  std::string out;
+};
+CommandRun run_command(const std::string& command);
+
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 // Rows of a CSV file with a header line; quoted fields may hold commas.
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file);
 

@@ -4,10 +4,7 @@
 // passes with the FAPU ratios of the unturned, unscaled head, loading the model puts it back in the
 // standard frame, and bad feature-point files are rejected with the file, line and problem.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <memory>
 #include <set>
 
@@ -20,23 +17,10 @@
 namespace fae {
 namespace {
 
-struct FaeRun {
-  int code;
-  std::string out;
-};
+using FaeRun = testing::CommandRun;
+using testing::has;
 
-FaeRun fae(const std::string& args) {
-  const std::string cmd = std::string(FAE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+FaeRun fae(const std::string& args) { return testing::run_command(std::string(FAE_EXE) + " " + args); }
 
 std::string quoted(const std::filesystem::path& p) { return fmt::format("'{}'", p.string()); }
 

@@ -1,10 +1,7 @@
 // The `fae` command as a user runs it: output, and exit codes 0 success, 1 bad input,
 // 2 bad usage.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <map>
 
 #include "fae/builtin_plugins.hpp"
@@ -13,23 +10,10 @@
 namespace fae {
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-};
+using Run = testing::CommandRun;
+using testing::has;
 
-Run fae(const std::string& args) {
-  const std::string cmd = std::string(FAE_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+Run fae(const std::string& args) { return testing::run_command(std::string(FAE_EXE) + " " + args); }
 
 TEST(Cli, HelpForTheCommandAndEverySubcommand) {
   auto r = fae("--help");
