@@ -662,6 +662,23 @@ Expected<void> Runner::hold(const ConformanceCase& c) {
   return {};
 }
 
+namespace {
+
+// The largest difference, over the low-level FAPs, between what a fresh decoder makes of frame
+// f and want(n).
+template <class Want>
+double decoded_difference(const HighLevelTables& t, const FapFrame& f, const Want& want) {
+  FapDecoder decoder(t, {});
+  FapValues out{};
+  decoder.push(f, out);
+  double worst = 0;
+  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n)
+    worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want(static_cast<std::size_t>(n))));
+  return worst;
+}
+
+}  // namespace
+
 Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
   const HighLevelTables& t = builtin_high_level_tables();
   const double tol = c.number("tolerance", 1e-9);
@@ -669,20 +686,14 @@ Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
   for (int v1 = 0; v1 < 15; ++v1)
     for (int v2 : {0, 10, 14})
       for (int blend : {0, 21, 40, 63}) {
-        FapDecoder decoder(t, {});
         FapFrame f;
         f.mask.set(1);
         f.viseme = {v1, v2, blend, false};
         f.set(3, 50);  // a low-level FAP sent with it adds on top
-        FapValues out{};
-        decoder.push(f, out);
-        for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want =
-              t.visemes[static_cast<std::size_t>(v1)][static_cast<std::size_t>(n)] * blend / 63.0 +
-              t.visemes[static_cast<std::size_t>(v2)][static_cast<std::size_t>(n)] * (1 - blend / 63.0) +
-              (n == 3 ? 50 : 0);
-          worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
-        }
+        const auto &a = t.visemes[static_cast<std::size_t>(v1)], &b = t.visemes[static_cast<std::size_t>(v2)];
+        worst = std::max(worst, decoded_difference(t, f, [&](std::size_t n) {
+                           return a[n] * blend / 63.0 + b[n] * (1 - blend / 63.0) + (n == 3 ? 50 : 0);
+                         }));
       }
   line(c, "FapDecoder, visemes 0..14", worst <= tol, fmt::format("largest difference {:.2e} FAPU", worst));
   return {};
@@ -695,20 +706,15 @@ Expected<void> Runner::expression_blend(const ConformanceCase& c) {
   for (int e1 = 0; e1 < 7; ++e1)
     for (int e2 = 0; e2 < 7; ++e2)
       for (auto [i1, i2] : {std::pair{63, 0}, std::pair{40, 20}, std::pair{10, 63}}) {
-        FapDecoder decoder(t, {});
         FapFrame f;
         f.mask.set(2);
         f.expression = {e1, i1, e2, i2, false, false};
         f.set(31, 40);
-        FapValues out{};
-        decoder.push(f, out);
-        for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-          const double want =
-              t.expressions[static_cast<std::size_t>(e1)][static_cast<std::size_t>(n)] * i1 / 63.0 +
-              t.expressions[static_cast<std::size_t>(e2)][static_cast<std::size_t>(n)] * i2 / 63.0 +
-              (n == 31 ? 40 : 0);
-          worst = std::max(worst, std::abs(out[static_cast<std::size_t>(n)] - want));
-        }
+        const auto &a = t.expressions[static_cast<std::size_t>(e1)],
+                   &b = t.expressions[static_cast<std::size_t>(e2)];
+        worst = std::max(worst, decoded_difference(t, f, [&](std::size_t n) {
+                           return a[n] * i1 / 63.0 + b[n] * i2 / 63.0 + (n == 31 ? 40 : 0);
+                         }));
       }
   line(c, "FapDecoder, expressions 0..6", worst <= tol, fmt::format("largest difference {:.2e} FAPU", worst));
   return {};
