@@ -219,37 +219,52 @@ Expected<CalibrationOptions> options_for(const Registry& registry, const std::ve
 
 }  // namespace
 
-Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
+// Every model calibrated to every target with each kernel set (multilevel): body(subject,
+// model, target, result) for each that calibrates; one line for each that does not (passing,
+// as n/a, where the kernel's mathematics gives no guarantee). The subject names the projection
+// too when with_projection.
+Expected<void> Runner::each_calibration(const ConformanceCase& c, bool with_projection,
+                                        const CalibratedBody& body) {
   auto setup_or = make_setup(models(), prepared_, targets_);
   if (!setup_or) return setup_or.error();
   const Setup& setup = *setup_or;
-  const double tol = c.number("tolerance", 1e-6);
   for (const auto& ks : kernel_sets()) {
     auto o = options_for(registry_, ks, true);
     if (!o) return o.error();
     for (const auto& [spec, model] : setup.models)
       for (const Fdp& t : setup.targets) {
         auto r = calibrate(model, t, *o);
-        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
+        const std::string subject =
+            with_projection
+                ? fmt::format("{} to {} ({}, {})", spec, t.name, kernel_label(ks), to_string(t.projection))
+                : fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
         if (!r) {
           const std::string why = no_guarantee(*o->kernels.front(), true);
           line(c, subject, !why.empty(),
                why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
           continue;
         }
+        body(subject, model, t, *r);
+      }
+  }
+  return {};
+}
+
+Expected<void> Runner::calibration_exact(const ConformanceCase& c) {
+  const double tol = c.number("tolerance", 1e-6);
+  return each_calibration(
+      c, false, [&](const std::string& subject, const FaceModel&, const Fdp&, const Calibration& r) {
         std::string rigid;
-        for (const auto& id : r->report.inexact) rigid.append(" ").append(id.str());
-        line(c, subject, r->report.max_miss <= tol,
+        for (const auto& id : r.report.inexact) rigid.append(" ").append(id.str());
+        line(c, subject, r.report.max_miss <= tol,
              fmt::format("{} points, largest miss {:.3g} head heights (at most {:.3g}), {} levels{}",
-                         r->report.points, r->report.max_miss, tol, r->report.levels,
+                         r.report.points, r.report.max_miss, tol, r.report.levels,
                          rigid.empty()
                              ? std::string()
                              : fmt::format("; on rigid parts that cannot meet them all (not counted):{}, "
                                            "within {:.3g}",
-                                           rigid, r->report.rigid_max_miss)));
-      }
-  }
-  return {};
+                                           rigid, r.report.rigid_max_miss)));
+      });
 }
 
 Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
@@ -303,31 +318,15 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
-  auto setup_or = make_setup(models(), prepared_, targets_);
-  if (!setup_or) return setup_or.error();
-  const Setup& setup = *setup_or;
   const double max_fraction = c.number("max_inverted_fraction", 0);
-  for (const auto& ks : kernel_sets()) {
-    auto o = options_for(registry_, ks, true);
-    if (!o) return o.error();
-    for (const auto& [spec, model] : setup.models)
-      for (const Fdp& t : setup.targets) {
-        auto r = calibrate(model, t, *o);
-        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
-        if (!r) {
-          const std::string why = no_guarantee(*o->kernels.front(), true);
-          line(c, subject, !why.empty(),
-               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
-          continue;
-        }
-        const auto [outer, inner] = inverted(model, r->model.mesh);
+  return each_calibration(
+      c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
+        const auto [outer, inner] = inverted(model, r.model.mesh);
         const int max_inverted = static_cast<int>(max_fraction * double(model.mesh.F.rows()));
         line(c, subject, outer <= max_inverted,
              fmt::format("{} faces turned over of {} (at most {}); inner cavities (nostrils, mouth): {}",
                          outer, model.mesh.F.rows(), max_inverted, inner));
-      }
-  }
-  return {};
+      });
 }
 
 Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
@@ -375,24 +374,10 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
-  auto setup_or = make_setup(models(), prepared_, targets_);
-  if (!setup_or) return setup_or.error();
-  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
-  for (const auto& ks : kernel_sets()) {
-    auto o = options_for(registry_, ks, true);
-    if (!o) return o.error();
-    for (const auto& [spec, model] : setup.models)
-      for (const Fdp& t : setup.targets) {
-        auto r = calibrate(model, t, *o);
-        const std::string subject = fmt::format("{} to {} ({})", spec, t.name, kernel_label(ks));
-        if (!r) {
-          const std::string why = no_guarantee(*o->kernels.front(), true);
-          line(c, subject, !why.empty(),
-               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
-          continue;
-        }
-        const double h = r->report.head_height;
+  return each_calibration(
+      c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
+        const double h = r.report.head_height;
         double worst = 0, largest = 0;
         int parts = 0;
         for (const RigidPart& part : model.rigid_parts) {
@@ -400,54 +385,35 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
           ++parts;
           // One translation: every vertex moved by the first one's displacement.
           const int v0 = part.vertices.front();
-          const Eigen::RowVector3d t = r->model.mesh.V.row(v0) - model.mesh.V.row(v0);
+          const Eigen::RowVector3d t = r.model.mesh.V.row(v0) - model.mesh.V.row(v0);
           largest = std::max(largest, t.norm());
           for (int v : part.vertices)
-            worst = std::max(worst, (r->model.mesh.V.row(v) - model.mesh.V.row(v) - t).norm() / h);
+            worst = std::max(worst, (r.model.mesh.V.row(v) - model.mesh.V.row(v) - t).norm() / h);
         }
         line(c, subject, worst <= tol,
              fmt::format(
                  "{} rigid parts each moved by one translation (largest {:.3g}): largest departure {:.3g} "
                  "head heights (at most {:.3g})",
                  parts, largest, worst, tol));
-      }
-  }
-  return {};
+      });
 }
 
 Expected<void> Runner::calibration_texture(const ConformanceCase& c) {
-  auto setup_or = make_setup(models(), prepared_, targets_);
-  if (!setup_or) return setup_or.error();
-  const Setup& setup = *setup_or;
   const double tol = c.number("tolerance", 1e-6);
   const int max_folds = static_cast<int>(c.number("max_folds", 0));
-  for (const auto& ks : kernel_sets()) {
-    auto o = options_for(registry_, ks, true);
-    if (!o) return o.error();
-    for (const auto& [spec, model] : setup.models)
-      for (const Fdp& t : setup.targets) {
-        auto r = calibrate(model, t, *o);
-        const std::string subject =
-            fmt::format("{} to {} ({}, {})", spec, t.name, kernel_label(ks), to_string(t.projection));
-        if (!r) {
-          const std::string why = no_guarantee(*o->kernels.front(), true);
-          line(c, subject, !why.empty(),
-               why.empty() ? r.error().message : fmt::format("n/a: {}: {}", why, r.error().message));
-          continue;
-        }
+  return each_calibration(
+      c, true, [&](const std::string& subject, const FaceModel& model, const Fdp& t, const Calibration& r) {
         // Measured here rather than taken from the report.
         double miss = 0;
         for (const FdpTexturePoint& p : t.texture_coordinates)
-          miss = std::max(miss, (r->model.mesh.UV.row(model.vertex_of(p.id)).transpose() - p.uv).norm());
-        const int folds = count_uv_folds(r->model.mesh, t.projection,
-                                         project_texture(r->model.mesh, t.projection), r->model.mesh.UV);
-        line(c, subject, r->report.textured && miss <= tol && folds <= max_folds,
+          miss = std::max(miss, (r.model.mesh.UV.row(model.vertex_of(p.id)).transpose() - p.uv).norm());
+        const int folds = count_uv_folds(r.model.mesh, t.projection,
+                                         project_texture(r.model.mesh, t.projection), r.model.mesh.UV);
+        line(c, subject, r.report.textured && miss <= tol && folds <= max_folds,
              fmt::format(
                  "{} texture points, largest miss {:.3g} (at most {:.3g}), {} faces folded (at most {})",
                  t.texture_coordinates.size(), miss, tol, folds, max_folds));
-      }
-  }
-  return {};
+      });
 }
 
 Expected<void> Runner::calibration_simple(const ConformanceCase& c) {

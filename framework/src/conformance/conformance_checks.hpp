@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fae/animator.hpp"
+#include "fae/calibration.hpp"
 #include "fae/conformance.hpp"
 #include "fae/face_model.hpp"
 #include "fae/fdp.hpp"
@@ -82,6 +83,9 @@ class Runner {
 
   // The Calibration profile's checks (calibration_checks.cpp); false when c is not one of them.
   Expected<bool> run_calibration(const ConformanceCase& c);
+  using CalibratedBody = std::function<void(const std::string& subject, const FaceModel& model,
+                                            const Fdp& target, const Calibration& result)>;
+  Expected<void> each_calibration(const ConformanceCase& c, bool with_projection, const CalibratedBody& body);
   Expected<void> calibration_exact(const ConformanceCase& c);
   Expected<void> calibration_subsets(const ConformanceCase& c);
   Expected<void> calibration_inversion(const ConformanceCase& c);
