@@ -382,6 +382,49 @@ TEST(Calibration, PivotsFollowTheField) {
 
 // ---- texture -----------------------------------------------------------------------------
 
+// A warp that drags one vertex of a grid across its neighbours turns faces over; untangling
+// moves it back among them and leaves a rigid part where it was.
+TEST(Calibration, UntangleUndoesFacesTurnedOver) {
+  FaceModel model;
+  const int n = 5;
+  model.mesh.V.resize(n * n, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) model.mesh.V.row(j * n + i) << i, j, 0;
+  model.mesh.F.resize(2 * (n - 1) * (n - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      model.mesh.F.row(f++) << a, a + 1, a + n + 1;
+      model.mesh.F.row(f++) << a, a + n + 1, a + n;
+    }
+  RigidPart corner;
+  corner.name = "corner";
+  corner.rigid = true;
+  corner.vertices = {0};
+  model.rigid_parts.push_back(corner);
+  Mesh reshaped = model.mesh;
+  const int centre = 2 * n + 2;
+  reshaped.V.row(centre) << 3.6, 2.3, 0;  // past its right-hand neighbour
+  reshaped.V.row(0) << 0.1, -0.2, 0;      // the rigid part, moved by the warp: kept
+  auto turned = [&](const Mesh& m) {
+    int count = 0;
+    for (Eigen::Index k = 0; k < m.F.rows(); ++k) {
+      auto normal = [&](const MatrixX3d& v) {
+        const Eigen::Vector3d a = v.row(m.F(k, 0)), b = v.row(m.F(k, 1)), c = v.row(m.F(k, 2));
+        return Eigen::Vector3d((b - a).cross(c - a));
+      };
+      count += normal(model.mesh.V).dot(normal(m.V)) < 0;
+    }
+    return count;
+  };
+  ASSERT_GT(turned(reshaped), 0);
+  EXPECT_GT(untangle(model, Fdp{}, reshaped), 0);
+  EXPECT_EQ(turned(reshaped), 0);
+  EXPECT_EQ(reshaped.V.row(0), Eigen::RowVector3d(0.1, -0.2, 0));
+  EXPECT_LT(reshaped.V(centre, 0), 3.0);
+}
+
 TEST(TextureCalibration, ExactAndFoldFreeForBothProjections) {
   for (const char* name : {"broad", "long_nose", "extreme", "quad"}) {
     const Fdp& t = target(name);

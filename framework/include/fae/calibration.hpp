@@ -49,7 +49,8 @@ struct CalibrationReport {
   std::vector<FeaturePointId> inexact;
   double rigid_max_miss = 0;
   std::vector<std::string> rigid;  // one line per rigid part: how it was moved
-  int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees
+  int untangled = 0;               // free vertices moved to undo faces the warp turned over
+  int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees, after that
   Fapu fapu_before, fapu_after;
   // Texture (when done).
   bool textured = false;
@@ -57,6 +58,12 @@ struct CalibrationReport {
   double texture_max_miss = 0;  // largest |uv - transmitted uv| of a feature point
   int uv_folds = 0;             // faces the warp turned over in the texture plane
 };
+
+// Undoes faces the warp turned over: the free vertices of such faces (not a transmitted
+// feature point, not on a rigid part) take their neighbours' mean displacement, ten sweeps a
+// round, the set a ring wider each round, until no face is turned over (at most 12 rounds).
+// Returns how many vertices it moved. Part of calibrate(); exposed for its tests.
+int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 
 struct Calibration {
   FaceModel model;  // the reshaped model: new positions, pivots, UVs; same topology and semantics
