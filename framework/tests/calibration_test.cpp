@@ -21,7 +21,7 @@
 namespace fae {
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using testing::has;
 
 const Registry& registry() {
   static Registry* r = [] {

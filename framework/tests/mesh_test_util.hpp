@@ -5,12 +5,9 @@
 
 #include "fae/diagnostics.hpp"
 #include "fae/mesh.hpp"
+#include "testing.hpp"  // has()
 
 namespace fae::testing {
-
-inline bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 inline bool warned(const Diagnostics& d, const std::string& part) {
   for (const auto& item : d.items())

@@ -12,7 +12,7 @@
 namespace fae {
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using testing::has;
 
 TEST(VertexRanges, WriteAndRead) {
   const std::vector<int> v{0, 1, 2, 3, 7, 9, 10, 42};

@@ -15,7 +15,7 @@ namespace {
 
 const std::filesystem::path kDir = FAE_TEST_PLUGIN_DIR;
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using testing::has;
 
 TEST(Registry, LoadsAModuleAndCreatesItsPlugin) {
   Registry r;

@@ -20,7 +20,7 @@ namespace {
 using testing::at;
 using testing::Pixel;
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using testing::has;
 
 Image noise(int w, int h, unsigned seed) {
   Image im(w, h);

@@ -35,7 +35,7 @@ struct Read {
   }
 };
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using testing::has;
 
 std::unique_ptr<Read> read_text(const std::string& text, FapReadOptions options = {},
                                 const std::string& name = "t.fap") {
