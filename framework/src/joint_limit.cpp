@@ -81,7 +81,7 @@ void JointLimits::apply(const Triple& t, std::array<double*, 3> v) noexcept {
 
 JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh, const JointOptions& o) {
   JointLimits out;
-  // Per FAP: its rules, if every one is a local displacement.
+  // Per FAP: its rules; usable when every one is in the local stage.
   std::array<std::vector<const Rule*>, kFapCount + 1> of;
   std::array<bool, kFapCount + 1> usable{};
   usable.fill(true);

@@ -1,16 +1,14 @@
 #pragma once
 // Joint limits: how far two FAPs that move the same skin can go together (local-stage rules). Each rule is
-// sound alone over its exact range (fae/sound_range.hpp); two rules on one feature point (a brow's raise and
-// squeeze, a lip corner's stretch and raise, the tongue tip's shift and thrust), two members of one weight
-// family (fae/weight_families.hpp) or a left/right pair whose domains meet (the two squeezes) can still fold
-// the face between them when sent together at their ends. generate_rules sweeps each such pair along rays of
-// the square of their exact ranges and records, per quadrant and direction, how far out the pair stays sound;
-// apply() draws the values of a frame back along their ray into that region (docs/movements.md, "Joint
-// limits").
+// sound alone over its exact range (fae/sound_range.hpp), but two whose domains share a face (a brow's raise
+// and squeeze, a lip corner's stretch and raise, the two squeezes) can still fold the face between them when
+// sent together near their ends. generate_rules sweeps every such pair along rays of the square of their
+// exact ranges, and some triples along the diagonals of their cube, and records how far out each ray stays
+// sound; apply() draws the values of a frame back along their ray into that region (docs/movements.md,
+// "Joint limits").
 #include <array>
 #include <vector>
 
-#include "fae/face_model.hpp"
 #include "fae/rule.hpp"
 #include "fae/sound_range.hpp"
 
@@ -58,8 +56,8 @@ struct JointOptions {
   int refinements = 6;    // bisections
 };
 
-// The joints of a rule set (rules in any order; FAPs with a rotation rule or a rule outside the
-// local stage take no part).
+// The joints of a rule set (rules in any order; FAPs with a rule outside the local stage take
+// no part).
 JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh,
                               const JointOptions& options);
 

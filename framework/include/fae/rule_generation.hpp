@@ -25,8 +25,8 @@ struct RuleOptions {
   // FAP's default range; off, rules go wherever their movement takes them.
   bool hold_unsound = true;
   double max_strain = 3;  // the sound range's bound on |edge length / neutral length - 1|
-  // A rule holds at this fraction of its sound range's end (where that end is inside the
-  // default range): the head-room FAPs sent together need, each being sound only alone.
+  // A rule holds at this fraction of its sound range's end (where that end is inside the swept
+  // range, twice the default): the head-room FAPs sent together need, each sound only alone.
   double sound_margin = 0.9;
   bool lip_contact = true;  // the lips meet but do not cross (fae/lip_contact.hpp)
   bool lid_contact = true;  // an eye's lids meet but do not cross (fae/lid_contact.hpp)
