@@ -78,6 +78,7 @@ add_library(fae_framework SHARED
   src/sound_range.cpp
   src/semantics.cpp
   src/texture_calibration.cpp
+  src/untangle.cpp
   src/weight_families.cpp
 )
 add_library(fae::framework ALIAS fae_framework)

@@ -19,8 +19,7 @@ cases:
 
   - id: no_face_inverts
     check: calibration_inversion
-    what: no face turns over (normal turned by more than 90 degrees); inner cavities reported apart
-    max_inverted_fraction: 0.003     # of the faces: known weak, docs/calibration.md (the quad head folds 6 of 5144)
+    what: no face turns over (normal turned by more than 90 degrees), inner cavities included
 
   - id: distortion
     check: calibration_distortion

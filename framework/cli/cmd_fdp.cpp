@@ -87,6 +87,7 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, co
   options.max_levels = settings.levels;
   options.texture = settings.texture;
   options.support_factor = settings.support_factor;
+  options.global_scale = settings.global_scale;
   options.coarsest_size = settings.coarsest_size;
   return calibrate(model, fdp, options);
 }

@@ -94,7 +94,8 @@ struct CalibrateSettings {
   int levels = 0;                    // > 0: at most this many levels
   bool single_level = false;
   bool texture = true;
-  double support_factor = 4;  // rho_0 in fill distances of level 0
+  double support_factor = 4;   // rho_0 in fill distances of level 0
+  double global_scale = 0.25;  // a global kernel's shape scale, in supports
   int coarsest_size = 8;
 };
 struct CalibrateOptions {

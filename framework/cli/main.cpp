@@ -101,6 +101,10 @@ int main(int argc, char** argv) {
                  "Support of level 0 in fill distances of its points")
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
+  ca->add_option("--global-scale", cal.settings.global_scale,
+                 "A global kernel's shape scale per level, as a fraction of the level's support")
+      ->check(CLI::Range(0.001, 1000.0))
+      ->capture_default_str();
   ca->add_option("--coarsest", cal.settings.coarsest_size, "Points of level 0")
       ->check(CLI::Range(1, 84))
       ->capture_default_str();

@@ -1,7 +1,5 @@
 #include "fae/calibration.hpp"
 
-#include "fae/mesh_topology.hpp"
-
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -11,6 +9,7 @@
 #include "calibration_field.hpp"
 #include "fae/rbf_interpolation.hpp"
 #include "fae/texture_calibration.hpp"
+#include "untangle.hpp"
 
 namespace fae {
 namespace {
@@ -159,64 +158,18 @@ Expected<void> use_kernels(CalibrationOptions& options, const Registry& registry
   return {};
 }
 
-namespace {
-
-bool turned_over(const Mesh& before, const MatrixX3d& after, Eigen::Index f) {
-  auto normal = [&](const MatrixX3d& v) {
-    const Eigen::Vector3d a = v.row(before.F(f, 0)), b = v.row(before.F(f, 1)), c = v.row(before.F(f, 2));
-    return Eigen::Vector3d((b - a).cross(c - a));
-  };
-  return normal(before.V).dot(normal(after)) < 0;
-}
-
-}  // namespace
-
 int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
   const Mesh& mesh = model.mesh;
   const auto nv = static_cast<std::size_t>(mesh.V.rows());
   // Held: the transmitted feature points (exact) and the rigid parts (one translation each).
-  std::vector<char> held(nv, 0), in_set(nv, 0);
+  std::vector<char> held(nv, 0), moved(nv, 0);
   for (const FdpPoint& p : fdp.points)
     if (const int v = model.vertex_of(p.id); v >= 0) held[static_cast<std::size_t>(v)] = 1;
   for (const RigidPart& part : model.rigid_parts)
     if (part.rigid)
       for (int v : part.vertices) held[static_cast<std::size_t>(v)] = 1;
-  const VertexAdjacency adjacency = vertex_adjacency(mesh);
-  MatrixX3d d = reshaped.V - mesh.V;
-  std::vector<int> set;
-  constexpr int kRounds = 12, kSweeps = 10;
-  for (int round = 0; round < kRounds; ++round) {
-    bool any = false;
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-      if (!turned_over(mesh, reshaped.V, f)) continue;
-      any = true;
-      for (int k = 0; k < 3; ++k) {
-        const int v = mesh.F(f, k);
-        if (!in_set[static_cast<std::size_t>(v)] && !held[static_cast<std::size_t>(v)]) {
-          in_set[static_cast<std::size_t>(v)] = 1;
-          set.push_back(v);
-        }
-      }
-    }
-    if (!any) break;
-    // A ring wider each round: the set's free neighbours join it.
-    const std::size_t before = set.size();
-    for (std::size_t i = 0; i < before && round > 0; ++i)
-      for (int w : adjacency.of(set[i]))
-        if (!in_set[static_cast<std::size_t>(w)] && !held[static_cast<std::size_t>(w)]) {
-          in_set[static_cast<std::size_t>(w)] = 1;
-          set.push_back(w);
-        }
-    for (int sweep = 0; sweep < kSweeps; ++sweep)
-      for (int v : set) {
-        Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-        int count = 0;
-        for (int w : adjacency.of(v)) sum += d.row(w), ++count;
-        if (count) d.row(v) = sum / count;
-      }
-    for (int v : set) reshaped.V.row(v) = mesh.V.row(v) + d.row(v);
-  }
-  return static_cast<int>(set.size());
+  calibration::untangle_faces(mesh, reshaped.V, held, {}, moved);
+  return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
 
 Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const CalibrationOptions& options) {
@@ -254,6 +207,7 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   mo.max_levels = multilevel ? options.max_levels : 1;
   mo.coarsest_size = std::max(1, options.coarsest_size);
   mo.support_factor = options.support_factor;
+  mo.global_scale = options.global_scale;
   mo.polynomial.polynomial_degree = 1;
   mo.polynomial.allow_lower_degree = true;
   const std::string context =
@@ -353,10 +307,8 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
     return make_error(ErrorCode::numerical, context + ": a reshaped vertex is not finite");
   report.untangled = untangle(model, fdp, m.mesh);
   if (report.untangled > 0)
-    report.notes.push_back(
-        fmt::format("{} vertices of faces the warp turned over took their neighbours' mean "
-                    "displacement",
-                    report.untangled));
+    report.notes.push_back(fmt::format(
+        "{} vertices of faces the warp turned over were moved to turn them back", report.untangled));
 
   // Exact at every transmitted point.
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -398,7 +350,12 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
     report.textured = true;
     report.texture_levels = tex->levels;
     report.texture_max_miss = tex->max_miss;
+    report.uv_unfolded = tex->unfolded;
     report.uv_folds = tex->folds;
+    if (tex->unfolded > 0)
+      report.notes.push_back(
+          fmt::format("texture: {} texture coordinates of faces the warp folded were moved to unfold them",
+                      tex->unfolded));
     for (auto& note : tex->notes) report.notes.push_back("texture: " + note);
   }
   return out;

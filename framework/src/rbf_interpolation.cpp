@@ -429,6 +429,9 @@ Expected<RbfLevelPlan> plan_rbf_levels(const Eigen::Ref<const Eigen::MatrixXd>& 
     return make_error(
         ErrorCode::invalid_argument,
         fmt::format("coarsest support {} must be positive (or 0: automatic)", options.coarsest_support));
+  if (!(std::isfinite(options.global_scale) && options.global_scale > 0))
+    return make_error(ErrorCode::invalid_argument,
+                      fmt::format("global kernels' scale factor {} must be positive", options.global_scale));
   if (auto e = check_finite(centres, "centre"); !e) return e.error();
   RbfLevelPlan plan;
   // Farthest-point order, starting from the centre nearest the centroid.
@@ -504,7 +507,8 @@ Expected<RbfInterpolant> fit_rbf_multilevel(const Eigen::Ref<const Eigen::Matrix
     RbfOptions level_options = options.polynomial;
     if (j > 0) level_options.polynomial_degree = -1;  // raised to the kernel's minimum
     std::vector<std::string> level_notes;
-    auto level = fit_level(c, y, kernel, plan->supports[j], level_options, level_notes);
+    const double support = kernel->compact() ? plan->supports[j] : options.global_scale * plan->supports[j];
+    auto level = fit_level(c, y, kernel, support, level_options, level_notes);
     if (!level) return level.error().with_context(fmt::format("level {} ({} centres)", j, size));
     for (auto& s : level_notes) notes.push_back(fmt::format("level {}: {}", j, s));
     for (Eigen::Index i = 0; i < size; ++i)

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "calibration_field.hpp"
+#include "untangle.hpp"
 
 namespace fae {
 namespace {
@@ -41,31 +42,41 @@ MatrixX2d project_texture(const Mesh& mesh, TextureProjection projection) {
   return uv;
 }
 
-int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before,
-                   const MatrixX2d& after) {
-  if (mesh.V.rows() == 0) return 0;
+std::vector<char> textured_faces(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before) {
+  std::vector<char> out(static_cast<std::size_t>(mesh.F.rows()), 0);
+  if (mesh.V.rows() == 0) return out;
   const Eigen::RowVector3d c = 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
-  int folds = 0;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
                           p = mesh.V.row(mesh.F(f, 2));
     const Eigen::Vector3d normal = (b - a).cross(p - a);
-    Eigen::Vector3d out = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d outward = Eigen::Vector3d::UnitZ();
     if (projection == TextureProjection::cylindrical) {
       const Eigen::Vector3d m = (a + b + p) / 3;
-      out = Eigen::Vector3d(m.x() - c.x(), 0, m.z() - c.z());
+      outward = Eigen::Vector3d(m.x() - c.x(), 0, m.z() - c.z());
     }
-    if (!(normal.norm() > 0) || !(out.norm() > 0) || normal.dot(out) < 0.2 * normal.norm() * out.norm())
+    if (!(normal.norm() > 0) || !(outward.norm() > 0) ||
+        normal.dot(outward) < 0.2 * normal.norm() * outward.norm())
       continue;
-    const double a0 = signed_area(before, mesh, f);
     double umin = 1e300, umax = -1e300;
     for (int k = 0; k < 3; ++k) {
       umin = std::min(umin, before(mesh.F(f, k), 0));
       umax = std::max(umax, before(mesh.F(f, k), 0));
     }
     if (projection == TextureProjection::cylindrical && umax - umin > 0.5) continue;  // across the seam
-    if (a0 * signed_area(after, mesh, f) <= 0) ++folds;
+    out[static_cast<std::size_t>(f)] = 1;
   }
+  return out;
+}
+
+int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before,
+                   const MatrixX2d& after) {
+  const std::vector<char> textured = textured_faces(mesh, projection, before);
+  int folds = 0;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    if (textured[static_cast<std::size_t>(f)] &&
+        signed_area(before, mesh, f) * signed_area(after, mesh, f) <= 0)
+      ++folds;
   return folds;
 }
 
@@ -110,6 +121,22 @@ Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp
   out.uv = projected + *shift;
   if (!out.uv.allFinite())
     return make_error(ErrorCode::numerical, src + ": a warped texture coordinate is not finite");
+  // Faces the warp folded, unfolded: the texture coordinates as points of the plane z = 0.
+  {
+    std::vector<char> held(static_cast<std::size_t>(model.mesh.V.rows()), 0), moved(held.size(), 0);
+    for (const FdpTexturePoint& t : fdp.texture_coordinates)
+      held[static_cast<std::size_t>(model.vertex_of(t.id))] = 1;
+    Mesh plane;
+    plane.F = model.mesh.F;
+    plane.V = MatrixX3d::Zero(projected.rows(), 3);
+    plane.V.leftCols<2>() = projected;
+    MatrixX3d after = MatrixX3d::Zero(projected.rows(), 3);
+    after.leftCols<2>() = out.uv;
+    calibration::untangle_faces(plane, after, held, textured_faces(model.mesh, fdp.projection, projected),
+                                moved);
+    out.uv = after.leftCols<2>();
+    out.unfolded = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  }
   out.levels = warp->levels();
   out.notes = warp->notes;
   for (Eigen::Index i = 0; i < n; ++i) {

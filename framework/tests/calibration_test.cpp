@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "../src/untangle.hpp"  // the untangling, private to the library
 #include "fae/builtin_plugins.hpp"
 #include "fae/calibration_targets.hpp"
 #include "fae/fdp.hpp"
@@ -383,7 +384,7 @@ TEST(Calibration, PivotsFollowTheField) {
 // ---- texture -----------------------------------------------------------------------------
 
 // A warp that drags one vertex of a grid across its neighbours turns faces over; untangling
-// moves it back among them and leaves a rigid part where it was.
+// turns them back (moving it back toward its place) and leaves a rigid part where it was.
 TEST(Calibration, UntangleUndoesFacesTurnedOver) {
   FaceModel model;
   const int n = 5;
@@ -422,7 +423,100 @@ TEST(Calibration, UntangleUndoesFacesTurnedOver) {
   EXPECT_GT(untangle(model, Fdp{}, reshaped), 0);
   EXPECT_EQ(turned(reshaped), 0);
   EXPECT_EQ(reshaped.V.row(0), Eigen::RowVector3d(0.1, -0.2, 0));
-  EXPECT_LT(reshaped.V(centre, 0), 3.0);
+  EXPECT_LT(reshaped.V(centre, 0), 3.6);
+}
+
+namespace {
+
+// An n x n grid of unit squares in the plane z = 0, two faces each.
+Mesh grid(int n) {
+  Mesh m;
+  m.V.resize(n * n, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m.V.row(j * n + i) << i, j, 0;
+  m.F.resize(2 * (n - 1) * (n - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      m.F.row(f++) << a, a + 1, a + n + 1;
+      m.F.row(f++) << a, a + n + 1, a + n;
+    }
+  return m;
+}
+
+// Doubled areas of the faces of `after`, measured along their normals in `before`.
+std::vector<double> facing_areas(const Mesh& before, const MatrixX3d& after) {
+  std::vector<double> out;
+  for (Eigen::Index f = 0; f < before.F.rows(); ++f) {
+    auto cross = [&](const MatrixX3d& v) {
+      const Eigen::Vector3d a = v.row(before.F(f, 0)), b = v.row(before.F(f, 1)), c = v.row(before.F(f, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    out.push_back(cross(before.V).normalized().dot(cross(after)));
+  }
+  return out;
+}
+
+}  // namespace
+
+// One free vertex dragged across its neighbours: it alone moves, to the nearest place where
+// every face around it faces as before with a tenth of its area (doubled area 1 here) or more.
+TEST(Calibration, UntangleMovesAFreeVertexToTheNearestPlaceThatTurnsItsFacesBack) {
+  const Mesh m = grid(5);
+  const int centre = 12;
+  MatrixX3d after = m.V;
+  after.row(centre) << 3.6, 2.3, 0;  // inside the grid: the extent, and so the scale, unchanged
+  std::vector<char> held(25, 1), moved(25, 0);
+  held[centre] = 0;
+  const std::vector<double> dragged = facing_areas(m, after);
+  ASSERT_LT(*std::min_element(dragged.begin(), dragged.end()), 0);
+  EXPECT_EQ(calibration::untangle_faces(m, after, held, {}, moved), 0);
+  const std::vector<double> areas = facing_areas(m, after);
+  EXPECT_GE(*std::min_element(areas.begin(), areas.end()), 0.1 - 1e-9);
+  EXPECT_NEAR(*std::min_element(areas.begin(), areas.end()), 0.1, 1e-6);  // on the boundary: nearest
+  EXPECT_EQ(std::count(moved.begin(), moved.end(), 1), 1);
+  EXPECT_TRUE(moved[centre]);
+  for (int v = 0; v < 25; ++v) {
+    if (v != centre) {
+      EXPECT_EQ(after.row(v), m.V.row(v));
+    }
+  }
+}
+
+// In the plane (the texture's use): two free vertices swapped fold their faces; untangling
+// unfolds them without leaving the plane and never moves a held vertex.
+TEST(Calibration, UntangleUnfoldsInThePlane) {
+  const Mesh m = grid(6);
+  MatrixX3d after = m.V;
+  after.row(14).swap(after.row(15));
+  std::vector<char> held(36, 1), moved(36, 0);
+  for (int j = 1; j < 5; ++j)
+    for (int i = 1; i < 5; ++i) held[static_cast<std::size_t>(j * 6 + i)] = 0;  // the interior is free
+  const std::vector<double> folded = facing_areas(m, after);
+  ASSERT_LT(*std::min_element(folded.begin(), folded.end()), 0);
+  EXPECT_EQ(calibration::untangle_faces(m, after, held, {}, moved), 0);
+  const std::vector<double> areas = facing_areas(m, after);
+  EXPECT_GT(*std::min_element(areas.begin(), areas.end()), 0);
+  EXPECT_EQ(after.col(2).cwiseAbs().maxCoeff(), 0.0);
+  for (int v = 0; v < 36; ++v) {
+    if (held[static_cast<std::size_t>(v)]) {
+      EXPECT_EQ(after.row(v), m.V.row(v)) << v;
+    }
+  }
+}
+
+// Faces not considered (the texture's faces seen edge-on, or across the seam) neither count nor
+// constrain.
+TEST(Calibration, UntangleLeavesFacesNotConsideredAlone) {
+  const Mesh m = grid(3);
+  MatrixX3d after = m.V;
+  after.row(4) << 2.6, 1.0, 0;  // the centre past its right-hand neighbour
+  std::vector<char> held(9, 1), moved(9, 0), none(static_cast<std::size_t>(m.F.rows()), 0);
+  held[4] = 0;
+  EXPECT_EQ(calibration::untangle_faces(m, after, held, none, moved), 0);
+  EXPECT_EQ(after.row(4), Eigen::RowVector3d(2.6, 1.0, 0));
+  EXPECT_EQ(std::count(moved.begin(), moved.end(), 1), 0);
 }
 
 TEST(TextureCalibration, ExactAndFoldFreeForBothProjections) {

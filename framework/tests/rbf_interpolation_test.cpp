@@ -4,6 +4,7 @@
 #include "fae/rbf_interpolation.hpp"
 
 #include <gtest/gtest.h>
+#include <string_view>
 
 #include <Eigen/Core>
 #include <cmath>
@@ -240,6 +241,30 @@ TEST(RbfInterpolation, PlanIsNestedWithHalvingSupports) {
   ASSERT_TRUE(capped);
   ASSERT_EQ(capped->sizes.size(), 2u);
   EXPECT_EQ(capped->sizes[1], 84);
+}
+
+// A compact kernel's level j reaches rho_j; a global kernel's shape scale is global_scale rho_j.
+TEST(RbfInterpolation, GlobalKernelsTakeAFractionOfTheSupportAsTheirScale) {
+  const Matrix x = face_like_points(1);
+  const Matrix y = field(x, 3);
+  for (const char* id : {"wu_c2", "gaussian", "multiquadric"}) {
+    MultilevelRbfOptions o;
+    o.kernels = {kernel(id)};
+    o.global_scale = 0.3;
+    auto plan = plan_rbf_levels(x, o);
+    auto f = fit_rbf_multilevel(x, y, o);
+    ASSERT_TRUE(plan && f) << id;
+    ASSERT_EQ(f->levels().size(), plan->sizes.size()) << id;
+    const double factor = std::string_view(id) == "wu_c2" ? 1.0 : 0.3;
+    for (std::size_t j = 0; j < plan->sizes.size(); ++j)
+      EXPECT_DOUBLE_EQ(f->levels()[j].support, factor * plan->supports[j]) << id << " level " << j;
+  }
+  MultilevelRbfOptions bad;
+  bad.kernels = {kernel("gaussian")};
+  bad.global_scale = 0;
+  auto e = fit_rbf_multilevel(x, y, bad);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("must be positive"), std::string::npos) << e.error().message;
 }
 
 TEST(RbfInterpolation, MultilevelIsExactAtEveryCentre) {

@@ -28,11 +28,12 @@ struct CalibrationOptions {
   // Kernels coarse to fine by level (the last repeats); for a single level the first is used.
   std::vector<std::shared_ptr<const RbfKernel>> kernels;
   std::vector<std::string> kernel_ids;  // their plugin ids, for messages (set by use_kernels)
-  bool multilevel = true;     // false: one level through every point (always so for polyharmonic kernels)
-  int max_levels = 0;         // > 0: at most this many levels
-  int coarsest_size = 8;      // points of level 0 (farthest-point thinning)
-  double support_factor = 4;  // rho_0 = support_factor * the fill distance of level 0
-  bool texture = true;        // give the model texture coordinates when the FDP has them
+  bool multilevel = true;      // false: one level through every point (always so for polyharmonic kernels)
+  int max_levels = 0;          // > 0: at most this many levels
+  int coarsest_size = 8;       // points of level 0 (farthest-point thinning)
+  double support_factor = 4;   // rho_0 = support_factor * the fill distance of level 0
+  double global_scale = 0.25;  // a global kernel's shape scale: this times a level's support
+  bool texture = true;         // give the model texture coordinates when the FDP has them
   // Largest allowed miss at a transmitted point, in head heights (the model's vertical extent);
   // also how far apart the displacements of a rigid part's points may be before they are inexact.
   double tolerance = 1e-6;
@@ -56,13 +57,16 @@ struct CalibrationReport {
   bool textured = false;
   int texture_levels = 0;
   double texture_max_miss = 0;  // largest |uv - transmitted uv| of a feature point
-  int uv_folds = 0;             // faces the warp turned over in the texture plane
+  int uv_unfolded = 0;          // texture coordinates moved to unfold faces the warp folded
+  int uv_folds = 0;             // faces still folded in the texture plane after that
 };
 
-// Undoes faces the warp turned over: the free vertices of such faces (not a transmitted
-// feature point, not on a rigid part) take their neighbours' mean displacement, ten sweeps a
-// round, the set a ring wider each round, until no face is turned over (at most 12 rounds).
-// Returns how many vertices it moved. Part of calibrate(); exposed for its tests.
+// Undoes faces the warp turned over, moving only free vertices (not a transmitted feature point,
+// not on a rigid part): each free vertex of such a face goes to the nearest position at which
+// every face around it faces as it did (with a tenth of its area, scaled), and faces that stay
+// turned over have their free vertices, and a ring wider each round, take their neighbours'
+// mean displacement; at most 12 rounds (docs/calibration.md, "Untangling"). Returns how many
+// vertices it moved. Part of calibrate(); exposed for its tests.
 int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 
 struct Calibration {

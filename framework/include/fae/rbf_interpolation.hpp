@@ -85,7 +85,13 @@ struct MultilevelRbfOptions {
   double support_factor = 3;    // rho_0 = support_factor * h_0, h_0 the fill distance of S_0
   double coarsest_support = 0;  // rho_0 itself when > 0
   int max_levels = 0;           // > 0: at most this many levels (the last takes every centre)
-  RbfOptions polynomial;        // p of level 0; later levels use their kernel's minimum degree
+  // A global kernel's shape scale at level j is this times rho_j: its phi(d / scale) has no
+  // support to fill, and as wide as a compact kernel's support (several fill distances) it is
+  // nearly flat over the centres, so its system is ill-conditioned and its interpolant swings
+  // between them (docs/rbf-interpolation.md). 0.25: one fill distance where a compact kernel
+  // reaches four.
+  double global_scale = 0.25;
+  RbfOptions polynomial;  // p of level 0; later levels use their kernel's minimum degree
 };
 
 // The level plan: centres in farthest-point order, and per level its size and support.

@@ -4,7 +4,11 @@
 // atan2(x - cx, z - cz) / 2pi, v = (y - ymin) / (ymax - ymin); or planar, u = 0.5 + (x - cx) / S,
 // v = 0.5 + (y - cy) / S, S the larger of the box's width and height; c the centre and ymin/ymax
 // the bounds of the mesh's bounding box — then a 2D RBF warp (multilevel, as the geometry) moves
-// the projected feature points exactly onto the transmitted coordinates. UV: u right, v up.
+// the projected feature points exactly onto the transmitted coordinates, and faces the warp
+// folded are unfolded by moving the other texture coordinates (the untangling of the geometry,
+// in the plane). UV: u right, v up.
+#include <vector>
+
 #include "fae/error.hpp"
 #include "fae/face_model.hpp"
 #include "fae/fdp.hpp"
@@ -21,7 +25,8 @@ struct TextureCalibration {
   int levels = 0;
   std::vector<std::string> notes;  // fallbacks of the fit
   double max_miss = 0;             // largest |uv - transmitted| at a feature point
-  int folds = 0;                   // count_uv_folds(projection, uv)
+  int unfolded = 0;                // texture coordinates moved to unfold faces the warp folded
+  int folds = 0;                   // count_uv_folds(projection, uv): faces still folded
 };
 
 // Texture coordinates of model (already reshaped) for the FDP's texture coordinates. Errors: the
@@ -38,5 +43,7 @@ Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp
 // picture and are not counted.
 int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before,
                    const MatrixX2d& after);
+// The faces count_uv_folds considers (1) and those it does not (0), one per face.
+std::vector<char> textured_faces(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before);
 
 }  // namespace fae

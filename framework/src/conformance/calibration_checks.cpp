@@ -16,10 +16,6 @@
 namespace fae::conformance {
 namespace {
 
-// Parts inside the head whose thin walls may turn over when the face around them is reshaped a
-// lot; reported, not counted (docs/calibration.md).
-bool cavity(const std::string& part) { return part == "nostrils" || part == "mouth"; }
-
 std::string kernel_label(const std::vector<std::string>& ids) {
   return fmt::format("{}", fmt::join(ids, ">"));
 }
@@ -59,23 +55,18 @@ Distortion distortion(const Mesh& before, const Mesh& after) {
   return d;
 }
 
-// Faces turned over, outside the cavities and inside them.
-std::pair<int, int> inverted(const FaceModel& before, const Mesh& after) {
-  int outer = 0, inner = 0;
+// Faces turned over: normal after against normal before.
+int inverted(const FaceModel& before, const Mesh& after) {
+  int turned = 0;
   const Mesh& m = before.mesh;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
     auto normal = [&](const MatrixX3d& v) {
       const Eigen::Vector3d a = v.row(m.F(f, 0)), b = v.row(m.F(f, 1)), c = v.row(m.F(f, 2));
       return Eigen::Vector3d((b - a).cross(c - a));
     };
-    if (normal(m.V).dot(normal(after.V)) >= 0) continue;
-    const int part = m.face_part.size() ? m.face_part[f] : 0;
-    const std::string name = static_cast<std::size_t>(part) < m.part_names.size()
-                                 ? m.part_names[static_cast<std::size_t>(part)]
-                                 : "";
-    (cavity(name) ? inner : outer)++;
+    turned += normal(m.V).dot(normal(after.V)) < 0;
   }
-  return {outer, inner};
+  return turned;
 }
 
 // Degenerate FDPs and the words their error must hold.
@@ -126,9 +117,6 @@ std::string no_guarantee(const RbfKernel& k, bool multilevel) {
         "one level through every point with a support spanning the face ({}): points 0.2 mm apart make the "
         "system ill-conditioned, the reason for the multilevel scheme",
         k.compact() ? "compact" : "global");
-  if (!k.compact())
-    return "a global kernel: its finer levels are not local, and their systems on points 0.2 mm apart are "
-           "ill-conditioned";
   return "";
 }
 
@@ -318,14 +306,12 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
 }
 
 Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
-  const double max_fraction = c.number("max_inverted_fraction", 0);
   return each_calibration(
       c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
-        const auto [outer, inner] = inverted(model, r.model.mesh);
-        const int max_inverted = static_cast<int>(max_fraction * double(model.mesh.F.rows()));
-        line(c, subject, outer <= max_inverted,
-             fmt::format("{} faces turned over of {} (at most {}); inner cavities (nostrils, mouth): {}",
-                         outer, model.mesh.F.rows(), max_inverted, inner));
+        const int turned = inverted(model, r.model.mesh);
+        line(c, subject, turned == 0,
+             fmt::format("{} faces turned over of {} (expected none); {} vertices moved to turn faces back",
+                         turned, model.mesh.F.rows(), r.report.untangled));
       });
 }
 
@@ -362,12 +348,12 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
           continue;
         }
         const Distortion d = distortion(model.mesh, r->model.mesh);
-        const auto [outer, inner] = inverted(model, r->model.mesh);
+        const int turned = inverted(model, r->model.mesh);
         line(c, subject, r->report.max_miss <= 1e-6,
              fmt::format(
                  "edge strain median {:.4f} p95 {:.4f} max {:.3f}; angle change p95 {:.2f} max {:.1f} deg; "
-                 "{} faces turned over (+{} in cavities); {} levels",
-                 d.strain_median, d.strain_p95, d.strain_max, d.angle_p95, d.angle_max, outer, inner,
+                 "{} faces turned over; {} levels",
+                 d.strain_median, d.strain_p95, d.strain_max, d.angle_p95, d.angle_max, turned,
                  r->report.levels));
       }
   return {};
