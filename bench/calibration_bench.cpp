@@ -1,14 +1,17 @@
 // Calibration cost (docs/benchmarks.md, Calibration): fae::calibrate() on the built-in head
 // against its vertex count (1k .. 1M) and the number of feature points sent, per kernel;
 // geometry alone, and with the texture warp. The head and the target are made outside the loop.
-//   build/bench/calibration_bench --benchmark_filter=Vertices
+//   build/bench/calibration_bench --benchmark_filter=Vertices/default
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fae/builtin_plugins.hpp"
 #include "fae/calibration.hpp"
@@ -77,71 +80,63 @@ void run(benchmark::State& state, const fae::FaceModel& model, const fae::Fdp& f
 }
 
 // Vertices: all 84 points, geometry only.
-void Vertices(benchmark::State& state, std::vector<std::string> kernels, bool multilevel) {
+void Vertices(benchmark::State& state, const std::vector<std::string>& kernels, bool multilevel) {
   run(state, head(static_cast<int>(state.range(0))), target(), options(kernels, multilevel, false));
 }
 // Feature points sent (a fixed random subset of that size), 10k vertices.
-void Points(benchmark::State& state, std::vector<std::string> kernels, bool multilevel) {
+void Points(benchmark::State& state, const std::vector<std::string>& kernels) {
   fae::Fdp sub = target();
   std::mt19937 rng(3);
   std::shuffle(sub.points.begin(), sub.points.end(), rng);
   sub.points.resize(static_cast<std::size_t>(state.range(0)));
   sub.texture_coordinates.clear();
-  run(state, head(10000), sub, options(kernels, multilevel, false));
+  run(state, head(10000), sub, options(kernels, true, false));
 }
 // With the texture warp.
 void Textured(benchmark::State& state) {
   run(state, head(static_cast<int>(state.range(0))), target(), options({"wu_c4", "wu_c2"}, true, true));
 }
 
-const std::vector<std::string> kDefault{"wu_c4", "wu_c2"};
-
-BENCHMARK_CAPTURE(Vertices, default_multilevel, kDefault, true)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Vertices, wendland_c2_multilevel, std::vector<std::string>{"wendland_c2"}, true)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Vertices, wu_c0_single, std::vector<std::string>{"wu_c0"}, false)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Vertices, linear_single, std::vector<std::string>{"linear"}, false)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Vertices, thin_plate_single, std::vector<std::string>{"thin_plate"}, false)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Points, default_multilevel, kDefault, true)
-    ->Arg(4)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Arg(84)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Points, linear_single, std::vector<std::string>{"linear"}, false)
-    ->Arg(4)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Arg(84)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(Textured)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-
 }  // namespace
 
-BENCHMARK_MAIN();
+// Every kernel alone on every level (as `fae conformance --kernel all` runs them; polyharmonic
+// kernels are fitted on one level), the default pair, and one single level (wu_c0, which the
+// mathematics allows on these points): Vertices/<kernel>/<vertices>, Points/<kernel>/<points>.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  std::vector<std::pair<std::string, std::vector<std::string>>> sets{{"default", {"wu_c4", "wu_c2"}}};
+  for (const auto* e : registry().of_kind(fae::PluginKind::rbf_kernel))
+    sets.push_back({e->descriptor->id, {e->descriptor->id}});
+  for (const auto& [name, kernels] : sets) {
+    benchmark::RegisterBenchmark(("Vertices/" + name).c_str(),
+                                 [kernels = kernels](benchmark::State& s) { Vertices(s, kernels, true); })
+        ->Arg(1000)
+        ->Arg(10000)
+        ->Arg(100000)
+        ->Arg(1000000)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Points/" + name).c_str(),
+                                 [kernels = kernels](benchmark::State& s) { Points(s, kernels); })
+        ->Arg(4)
+        ->Arg(10)
+        ->Arg(20)
+        ->Arg(40)
+        ->Arg(84)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("Vertices/wu_c0_single_level",
+                               [](benchmark::State& s) { Vertices(s, {"wu_c0"}, false); })
+      ->Arg(1000)
+      ->Arg(10000)
+      ->Arg(100000)
+      ->Arg(1000000)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Textured/default", Textured)
+      ->Arg(10000)
+      ->Arg(100000)
+      ->Arg(1000000)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -14,6 +14,7 @@ namespace {
 
 struct Param {
   std::string profile, case_id, weighting;
+  std::string kernels;  // calibration: "" the default pair, "all" every rbf_kernel plugin
 };
 
 std::vector<Param> params() {
@@ -23,12 +24,14 @@ std::vector<Param> params() {
     if (!profile) continue;
     if (name == "calibration") {
       // One test for the whole suite: every case builds the seven target heads first (about 8 s),
-      // so one process runs them all. The weighting matters only to its Simple cases.
-      out.push_back({name, "", profile->weighting});
+      // so one process runs them all. The weighting matters only to its Simple cases. Once with
+      // the calibrator's default kernels, once with every kernel (each alone on every level).
+      out.push_back({name, "", profile->weighting, ""});
+      out.push_back({name, "", profile->weighting, "all"});
       continue;
     }
     for (const auto& c : profile->cases)
-      for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"}) out.push_back({name, c.id, w});
+      for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"}) out.push_back({name, c.id, w, ""});
   }
   return out;
 }
@@ -50,6 +53,7 @@ TEST_P(Conformance, CasePasses) {
   ConformanceOptions options;
   if (!p.case_id.empty()) options.cases = {p.case_id};
   options.weightings = {p.weighting};
+  if (!p.kernels.empty()) options.kernels = {p.kernels};
   options.corpus_dir = testing::corpus_dir();
   auto report = run_conformance(registry, *profile, options, [](const ConformanceLine& l) {
     std::printf("%s  %s  %s: %s\n", l.pass ? "PASS" : "FAIL", l.case_id.c_str(), l.subject.c_str(),
@@ -62,7 +66,7 @@ TEST_P(Conformance, CasePasses) {
 
 INSTANTIATE_TEST_SUITE_P(Suites, Conformance, ::testing::ValuesIn(params()), [](const auto& info) {
   return info.param.profile + "_" + (info.param.case_id.empty() ? "all_cases" : info.param.case_id) + "_" +
-         info.param.weighting;
+         (info.param.kernels == "all" ? "every_kernel_" : "") + info.param.weighting;
 });
 
 TEST(ConformanceProfiles, LoadAndNameTheirKinds) {

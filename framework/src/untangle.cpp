@@ -176,6 +176,17 @@ int untangle_faces(const Mesh& mesh, MatrixX3d& after, std::span<const char> hel
                    std::span<const char> considered, std::span<char> moved) {
   const MatrixX3i& faces = mesh.F;
   const MatrixX3d& before = mesh.V;
+  // Most warps turn nothing over: look before building anything.
+  bool any = false;
+  for (Eigen::Index f = 0; f < faces.rows() && !any; ++f) {
+    if (!considered.empty() && !considered[static_cast<std::size_t>(f)]) continue;
+    auto cross = [&](const MatrixX3d& v) {
+      const Eigen::Vector3d a = v.row(faces(f, 0)), b = v.row(faces(f, 1)), c = v.row(faces(f, 2));
+      return Eigen::Vector3d((b - a).cross(c - a));
+    };
+    any = cross(before).dot(cross(after)) <= 0 && cross(before).squaredNorm() > 0;
+  }
+  if (!any) return 0;
   Untangler untangler(faces, before, after, held, considered);
   const auto nv = static_cast<std::size_t>(before.rows());
   VertexAdjacency adjacency;  // built when first needed: most calibrations turn nothing over
