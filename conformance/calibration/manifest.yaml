@@ -7,7 +7,7 @@ suite: calibration
 cases:
   - id: feature_points_exact
     check: calibration_exact
-    what: every calibrated feature point equals its target (but those on a rigid part holding several that disagree, reported)
+    what: every calibrated feature point equals its target (but those on a body holding several that disagree, reported)
     tolerance: 1.0e-6                # head heights
 
   - id: random_subsets
@@ -28,7 +28,7 @@ cases:
 
   - id: rigid_parts_rigid
     check: calibration_rigid
-    what: rigid parts only move (every vertex by one translation)
+    what: the bodies apart from the skin (eyeballs, teeth, tongue, ...) only move (every vertex by one translation)
     tolerance: 1.0e-6                # head heights
 
   - id: texture_exact_fold_free

@@ -166,8 +166,7 @@ int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
   for (const FdpPoint& p : fdp.points)
     if (const int v = model.vertex_of(p.id); v >= 0) held[static_cast<std::size_t>(v)] = 1;
   for (const RigidPart& part : model.rigid_parts)
-    if (part.rigid)
-      for (int v : part.vertices) held[static_cast<std::size_t>(v)] = 1;
+    for (int v : part.vertices) held[static_cast<std::size_t>(v)] = 1;
   calibration::untangle_faces(mesh, reshaped.V, held, {}, moved);
   return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
@@ -239,15 +238,8 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
 
   // Rigid parts: one translation each.
   std::vector<std::string> rigid_inexact;  // feature points on parts that cannot meet them all
+  // Every body apart from the skin, the tongue included (it bends only under its own FAPs).
   for (RigidPart& part : m.rigid_parts) {
-    if (!part.rigid) {
-      auto dp = displacement_at(part.pivot);
-      if (!dp) return dp.error().with_context(context);
-      part.pivot += *dp;
-      report.rigid.push_back(
-          fmt::format("{}: not rigid, deformed with the skin; pivot moved by {}", part.name, vec(*dp)));
-      continue;
-    }
     std::vector<char> in(static_cast<std::size_t>(m.mesh.V.rows()), 0);
     for (int v : part.vertices) in[static_cast<std::size_t>(v)] = 1;
     // The transmitted feature points the part holds.

@@ -317,8 +317,7 @@ TEST(Calibration, AnAffineMapIsReproducedEverywhere) {
   ASSERT_TRUE(r) << r.error().message;
   std::vector<char> rigid(static_cast<std::size_t>(head().mesh.V.rows()), 0);
   for (const RigidPart& part : head().rigid_parts)
-    if (part.rigid)
-      for (int v : part.vertices) rigid[static_cast<std::size_t>(v)] = 1;
+    for (int v : part.vertices) rigid[static_cast<std::size_t>(v)] = 1;
   double worst = 0;
   for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v)
     if (!rigid[static_cast<std::size_t>(v)])
@@ -335,7 +334,6 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
     for (std::size_t i = 0; i < head().rigid_parts.size(); ++i) {
       const RigidPart& before = head().rigid_parts[i];
       const RigidPart& after = r->model.rigid_parts[i];
-      if (!before.rigid) continue;
       const int a = before.vertices.front();
       const Eigen::Vector3d t = (r->model.mesh.V.row(a) - head().mesh.V.row(a)).transpose();
       for (int v : before.vertices)
@@ -344,10 +342,11 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
       EXPECT_LE((after.pivot - before.pivot - t).norm(), 1e-9 * h) << name << " " << before.name;
     }
     // The eyes hold one point each: exact. The quad head's teeth are taller than the built-in
-    // head's: 9.8 and 9.10 (9.9, 9.11) cannot both land on a rigid part, and are reported.
+    // head's, its tongue of another shape: 9.8 and 9.10 (9.9, 9.11), and 6.1 .. 6.4, cannot all land on
+    // rigid bodies, and are reported.
     EXPECT_LE(r->report.max_miss, 1e-6);
     if (std::string(name) == "quad") {
-      EXPECT_EQ(r->report.inexact.size(), 4u);
+      EXPECT_EQ(r->report.inexact.size(), 8u);
       EXPECT_GT(r->report.rigid_max_miss, 1e-6);
       bool noted = false;
       for (const auto& n : r->report.notes)
@@ -360,8 +359,8 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
 }
 
 TEST(Calibration, PivotsFollowTheField) {
-  // An affine FDP: the field is that affine map everywhere, so the jaw's pivot parameters and the
-  // tongue's pivot (a body that is not rigid) must be mapped by it exactly.
+  // An affine FDP: the field is that affine map everywhere, so the jaw's pivot parameters must be
+  // mapped by it exactly. (The bodies' pivots move with their one translation: above.)
   Eigen::Matrix3d a;
   a << 1.05, 0, 0.02, 0, 0.9, 0, -0.03, 0.01, 1.1;
   const Eigen::Vector3d b(-1, 4, 2);
@@ -375,10 +374,6 @@ TEST(Calibration, PivotsFollowTheField) {
   const Eigen::Vector3d p0(before.at("pivot_x"), before.at("pivot_y"), before.at("pivot_z"));
   const Eigen::Vector3d p1(after.at("pivot_x"), after.at("pivot_y"), after.at("pivot_z"));
   EXPECT_LE((p1 - (a * p0 + b)).norm(), 1e-9);
-  const RigidPart* tongue0 = head().rigid_part("tongue");
-  const RigidPart* tongue1 = r->model.rigid_part("tongue");
-  ASSERT_TRUE(tongue0 && tongue1 && !tongue0->rigid);
-  EXPECT_LE((tongue1->pivot - (a * tongue0->pivot + b)).norm(), 1e-9);
 }
 
 // ---- texture -----------------------------------------------------------------------------

@@ -3,7 +3,8 @@
 // feature points land on those of an FDP. A displacement field D = A + R, A the least-squares
 // affine map of the model's feature points x_j onto the transmitted y_j (the global part) and R a
 // multilevel RBF, sum_j w_j phi(|x - x_j| / rho), of what A leaves, so that D(x_j) = y_j - x_j
-// exactly; every vertex x moves to x + D(x). Rigid parts (eyeballs, teeth, ...) move as a whole by
+// exactly; every vertex x moves to x + D(x). Bodies apart from the skin (eyeballs, teeth, tongue,
+// spine: the model's rigid_parts, whether or not their own FAPs bend them) move as a whole by
 // one translation — the displacement of the transmitted point they hold, the mean of several, or
 // D at their pivot — and are never distorted; when a part holds several points whose
 // displacements differ (the quad head's teeth are taller than the built-in head's) those points

@@ -367,7 +367,7 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
         double worst = 0, largest = 0;
         int parts = 0;
         for (const RigidPart& part : model.rigid_parts) {
-          if (!part.rigid || part.vertices.empty()) continue;
+          if (part.vertices.empty()) continue;
           ++parts;
           // One translation: every vertex moved by the first one's displacement.
           const int v0 = part.vertices.front();
@@ -377,10 +377,10 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
             worst = std::max(worst, (r.model.mesh.V.row(v) - model.mesh.V.row(v) - t).norm() / h);
         }
         line(c, subject, worst <= tol,
-             fmt::format(
-                 "{} rigid parts each moved by one translation (largest {:.3g}): largest departure {:.3g} "
-                 "head heights (at most {:.3g})",
-                 parts, largest, worst, tol));
+             fmt::format("{} bodies (eyeballs, teeth, tongue, ...) each moved by one translation (largest "
+                         "{:.3g}): largest departure {:.3g} "
+                         "head heights (at most {:.3g})",
+                         parts, largest, worst, tol));
       });
 }
 
