@@ -39,7 +39,7 @@ cases:
 
   - id: simple_on_calibrated
     check: calibration_simple
-    what: the Simple suite's neutral, translation, rotation, outside-domain and sweep cases pass on calibrated models
+    what: the Simple suite, but its corpus case, passes on calibrated models (docs/calibration.md says why not the corpus)
     targets: [5, 6]                  # extreme, quad
 
   - id: degenerate_fdps_rejected

@@ -66,6 +66,8 @@ class Runner {
 
  private:
   Expected<Subject*> subject(const std::string& model, const std::string& weighting);
+  // A model by its spec: one prepared by an earlier check (a calibrated one), or loaded.
+  Expected<FaceModel> model(const std::string& spec) const;
   std::vector<std::string> models() const;
   std::vector<std::string> weightings() const;
   void line(const ConformanceCase& c, const std::string& subject, bool pass, std::string figure);

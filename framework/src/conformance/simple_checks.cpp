@@ -170,6 +170,12 @@ void Runner::line(const ConformanceCase& c, const std::string& subject, bool pas
   emit_({c.id, subject, pass, std::move(figure)});
 }
 
+Expected<FaceModel> Runner::model(const std::string& spec) const {
+  if (auto prepared = prepared_.find(spec); prepared != prepared_.end()) return prepared->second;
+  Diagnostics diag;
+  return load_model_source(spec, diag);
+}
+
 Expected<Subject*> Runner::subject(const std::string& spec, const std::string& weighting) {
   const std::string key = spec + "|" + weighting;
   if (auto it = subjects_.find(key); it != subjects_.end()) return it->second.get();
@@ -177,11 +183,9 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   s->model_spec = spec;
   s->weighting = weighting;
   Diagnostics diag;
-  auto prepared = prepared_.find(spec);
-  auto model =
-      prepared != prepared_.end() ? Expected<FaceModel>(prepared->second) : load_model_source(spec, diag);
-  if (!model) return model.error().with_context("conformance model " + spec);
-  s->model = std::move(*model);
+  auto loaded = model(spec);
+  if (!loaded) return loaded.error().with_context("conformance model " + spec);
+  s->model = std::move(*loaded);
   RuleOptions ro;
   ro.weighting = weighting;
   auto rules = generate_rules(s->model, registry_, ro, diag);
@@ -592,7 +596,7 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
     for (const auto& w : weightings()) {
       // The model with semantics derived from its feature points, and its mirror image.
       Diagnostics diag;
-      auto original = load_model_source(m, diag);
+      auto original = model(m);
       if (!original) return original.error();
       FaceModel a, b;
       a.mesh = original->mesh;
