@@ -16,12 +16,7 @@ std::unique_ptr<RbfKernel> kernel() { return rbf_testing::make(builtin_descripto
 TEST(Gaussian, Declarations) {
   auto k = kernel();
   ASSERT_TRUE(k);
-  EXPECT_STREQ(k->family(), "gaussian");
-  EXPECT_EQ(k->compact(), false);
-  EXPECT_EQ(k->polynomial_degree(), -1);
-  EXPECT_EQ(k->positive_definite(), true);
-  EXPECT_EQ(k->definiteness_sign(), 1);
-  EXPECT_EQ(k->smoothness(), -1);
+  rbf_testing::expect_declarations(*k, {"gaussian", false, -1, true, 1, -1});
 }
 
 TEST(Gaussian, ValuesMatchTheFormula) {

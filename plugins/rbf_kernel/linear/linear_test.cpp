@@ -16,12 +16,7 @@ std::unique_ptr<RbfKernel> kernel() { return rbf_testing::make(builtin_descripto
 TEST(Linear, Declarations) {
   auto k = kernel();
   ASSERT_TRUE(k);
-  EXPECT_STREQ(k->family(), "polyharmonic");
-  EXPECT_EQ(k->compact(), false);
-  EXPECT_EQ(k->polynomial_degree(), 0);
-  EXPECT_EQ(k->positive_definite(), false);
-  EXPECT_EQ(k->definiteness_sign(), -1);
-  EXPECT_EQ(k->smoothness(), 0);
+  rbf_testing::expect_declarations(*k, {"polyharmonic", false, 0, false, -1, 0});
 }
 
 TEST(Linear, ValuesMatchTheFormula) {

@@ -16,6 +16,15 @@ std::unique_ptr<RbfKernel> make(const PluginDescriptor& descriptor) {
   return std::unique_ptr<RbfKernel>(static_cast<RbfKernel*>(descriptor.create()));
 }
 
+void expect_declarations(const RbfKernel& kernel, const Declared& expected) {
+  EXPECT_STREQ(kernel.family(), expected.family);
+  EXPECT_EQ(kernel.compact(), expected.compact);
+  EXPECT_EQ(kernel.polynomial_degree(), expected.polynomial_degree);
+  EXPECT_EQ(kernel.positive_definite(), expected.positive_definite);
+  EXPECT_EQ(kernel.definiteness_sign(), expected.definiteness_sign);
+  EXPECT_EQ(kernel.smoothness(), expected.smoothness);
+}
+
 namespace {
 
 constexpr int kNodes = 14;

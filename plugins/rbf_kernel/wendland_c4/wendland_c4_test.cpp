@@ -16,12 +16,7 @@ std::unique_ptr<RbfKernel> kernel() { return rbf_testing::make(builtin_descripto
 TEST(WendlandC4, Declarations) {
   auto k = kernel();
   ASSERT_TRUE(k);
-  EXPECT_STREQ(k->family(), "wendland");
-  EXPECT_EQ(k->compact(), true);
-  EXPECT_EQ(k->polynomial_degree(), -1);
-  EXPECT_EQ(k->positive_definite(), true);
-  EXPECT_EQ(k->definiteness_sign(), 1);
-  EXPECT_EQ(k->smoothness(), 4);
+  rbf_testing::expect_declarations(*k, {"wendland", true, -1, true, 1, 4});
 }
 
 TEST(WendlandC4, ValuesMatchTheFormula) {

@@ -17,12 +17,7 @@ std::unique_ptr<RbfKernel> kernel() { return rbf_testing::make(builtin_descripto
 TEST(WuC6, Declarations) {
   auto k = kernel();
   ASSERT_TRUE(k);
-  EXPECT_STREQ(k->family(), "wu");
-  EXPECT_EQ(k->compact(), true);
-  EXPECT_EQ(k->polynomial_degree(), -1);
-  EXPECT_EQ(k->positive_definite(), false);
-  EXPECT_EQ(k->definiteness_sign(), 0);
-  EXPECT_EQ(k->smoothness(), 6);
+  rbf_testing::expect_declarations(*k, {"wu", true, -1, false, 0, 6});
 }
 
 TEST(WuC6, ValuesMatchTheFormula) {
