@@ -99,9 +99,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
     if (v.empty()) usable[static_cast<std::size_t>(n)] = false;
   }
   auto range = [&](int n) {
-    double lo = -1e300, hi = 1e300;
-    for (const Rule* r : of[static_cast<std::size_t>(n)])
-      lo = std::max(lo, double(r->low)), hi = std::min(hi, double(r->high));
+    const auto [lo, hi] = exact_range(rules, n);
     const double cap = 2 * fap_info(n).default_range_fapu();  // as far as the sound range sweeps
     return std::array<double, 2>{std::max(lo, -cap), std::min(hi, cap)};
   };

@@ -109,4 +109,11 @@ void hold_outside(Rule& rule, float low, float high) {
   if (std::isfinite(low) && low >= rule.low) hold_side(rule, std::min(low, 0.0f), -1);
 }
 
+std::array<double, 2> exact_range(std::span<const Rule> rules, int fap) {
+  double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+  for (const Rule& r : rules)
+    if (r.fap == fap) low = std::max(low, double(r.low)), high = std::min(high, double(r.high));
+  return {low, high};
+}
+
 }  // namespace fae

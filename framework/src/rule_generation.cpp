@@ -292,11 +292,11 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   }
   if (options.lid_contact) {
     set.lid_contact = make_lid_contact(model);
-    for (LidContact::Eye& e : set.lid_contact.eyes)
-      for (const Rule& r : set.rules) {
-        if (r.fap == e.top) e.top_low = r.low, e.top_high = r.high;
-        if (r.fap == e.bottom) e.bottom_low = r.low, e.bottom_high = r.high;
-      }
+    for (LidContact::Eye& e : set.lid_contact.eyes) {
+      const auto top = exact_range(set.rules, e.top), bottom = exact_range(set.rules, e.bottom);
+      e.top_low = top[0], e.top_high = top[1];
+      e.bottom_low = bottom[0], e.bottom_high = bottom[1];
+    }
   }
   (void)diagnostics;
   return set;

@@ -127,6 +127,18 @@ TEST(SoundRange, StopsWhereTheFaceFolds) {
   EXPECT_LE(sound_range(r, sound, o)[1], 0.25 + 1e-6);
 }
 
+// A FAP's exact range is where every one of its rules is exact: the intersection.
+TEST(ExactRange, IsTheIntersectionOverTheFapsRules) {
+  std::vector<Rule> rules(3);
+  rules[0].fap = 19, rules[0].low = -100, rules[0].high = 80;
+  rules[1].fap = 19, rules[1].low = -60, rules[1].high = 120;
+  rules[2].fap = 21, rules[2].low = -5, rules[2].high = 5;
+  EXPECT_EQ(exact_range(rules, 19), (std::array<double, 2>{-60, 80}));
+  EXPECT_EQ(exact_range(rules, 21), (std::array<double, 2>{-5, 5}));
+  const auto none = exact_range(rules, 20);
+  EXPECT_TRUE(std::isinf(none[0]) && none[0] < 0 && std::isinf(none[1]) && none[1] > 0);
+}
+
 TEST(GeneratedRules, HoldWithinTheirSoundRange) {
   const Built& b = head();
   const SoundMesh sound(b.model.mesh);

@@ -17,6 +17,7 @@
 // Rules run by stage: rigid parts (eyeballs, jaw, tongue), then local skin deformation
 // (added to the result), then the head.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -80,5 +81,9 @@ void apply_rule_reference(const Rule& rule, double value, MatrixX3d& V);
 // are zeroed; the exact range narrows to [low, high]. A limit beyond the exact range changes
 // nothing on its side; one at it zeroes what the movement left past it; an infinite one skips.
 void hold_outside(Rule& rule, float low, float high);
+
+// A FAP's exact range over all its rules: the intersection of theirs ([-inf, inf] when it has
+// none), so between its ends every rule of the FAP does exactly what the FAP specifies.
+std::array<double, 2> exact_range(std::span<const Rule> rules, int fap);
 
 }  // namespace fae
