@@ -161,7 +161,7 @@ Expected<void> use_kernels(CalibrationOptions& options, const Registry& registry
 int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
   const Mesh& mesh = model.mesh;
   const auto nv = static_cast<std::size_t>(mesh.V.rows());
-  // Held: the transmitted feature points (exact) and the rigid parts (one translation each).
+  // Held: the transmitted feature points (exact) and the bodies (one translation each).
   std::vector<char> held(nv, 0), moved(nv, 0);
   for (const FdpPoint& p : fdp.points)
     if (const int v = model.vertex_of(p.id); v >= 0) held[static_cast<std::size_t>(v)] = 1;
@@ -236,9 +236,9 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
     return Eigen::Vector3d(r->row(0).transpose());
   };
 
-  // Rigid parts: one translation each.
+  // Every body apart from the skin (the rigid parts, the tongue included: it bends only under its
+  // own FAPs) moves by one translation.
   std::vector<std::string> rigid_inexact;  // feature points on parts that cannot meet them all
-  // Every body apart from the skin, the tongue included (it bends only under its own FAPs).
   for (RigidPart& part : m.rigid_parts) {
     std::vector<char> in(static_cast<std::size_t>(m.mesh.V.rows()), 0);
     for (int v : part.vertices) in[static_cast<std::size_t>(v)] = 1;
