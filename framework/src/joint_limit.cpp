@@ -81,13 +81,15 @@ void JointLimits::apply(const Triple& t, std::array<double*, 3> v) noexcept {
 
 JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh, const JointOptions& o) {
   JointLimits out;
-  // Per FAP: its rules; usable when every one is in the local stage.
+  // Per FAP: its rules; usable when none is in the head stage (the jaw's turn of the chin, in the
+  // rigid-parts stage, is swept as the animator runs it: before the local displacements).
   std::array<std::vector<const Rule*>, kFapCount + 1> of;
-  std::array<bool, kFapCount + 1> usable{};
+  std::array<bool, kFapCount + 1> usable{}, turns_a_part{};
   usable.fill(true);
   for (const Rule& r : rules) {
     of[static_cast<std::size_t>(r.fap)].push_back(&r);
-    if (r.stage != RuleStage::local) usable[static_cast<std::size_t>(r.fap)] = false;
+    if (r.stage == RuleStage::head) usable[static_cast<std::size_t>(r.fap)] = false;
+    if (r.stage == RuleStage::rigid_parts) turns_a_part[static_cast<std::size_t>(r.fap)] = true;
   }
   std::array<std::vector<std::int32_t>, kFapCount + 1> vertices;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
@@ -152,7 +154,11 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
     auto sound = [&](double t) {
       for (int v : ring) P.row(v) = V0.row(v);
       for (std::size_t i = 0; i < faps.size(); ++i)
+        for (const Rule& r : local[i])
+          if (r.stage == RuleStage::rigid_parts) apply_rule_reference(r, t * ends[i], P);
+      for (std::size_t i = 0; i < faps.size(); ++i)
         for (const Rule& r : local[i]) {
+          if (r.stage != RuleStage::local) continue;
           apply_rule_reference(r, t * ends[i], S);
           for (int v : r.vertices) {
             P.row(v) += S.row(v) - V0.row(v);
@@ -215,13 +221,16 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
       }
     }
   // Triples of one feature-point group whose domains meet pairwise and of which one pair at
-  // least is limited already, along each octant's diagonal.
+  // least is limited already, along each octant's diagonal; the jaw (it meets most of its group
+  // over the whole lower face) only in pairs.
   for (int a = kFirstLowLevelFap; a <= kFapCount; ++a)
     for (int b = a + 1; b <= kFapCount; ++b) {
-      if (!meets[std::size_t(a)][std::size_t(b)] || fap_info(a).fdp_group != fap_info(b).fdp_group) continue;
+      if (!meets[std::size_t(a)][std::size_t(b)] || fap_info(a).fdp_group != fap_info(b).fdp_group ||
+          turns_a_part[std::size_t(a)] || turns_a_part[std::size_t(b)])
+        continue;
       for (int c = b + 1; c <= kFapCount; ++c) {
-        if (!meets[std::size_t(a)][std::size_t(c)] || !meets[std::size_t(b)][std::size_t(c)] ||
-            fap_info(c).fdp_group != fap_info(a).fdp_group ||
+        if (turns_a_part[std::size_t(c)] || !meets[std::size_t(a)][std::size_t(c)] ||
+            !meets[std::size_t(b)][std::size_t(c)] || fap_info(c).fdp_group != fap_info(a).fdp_group ||
             limited[std::size_t(a)][std::size_t(b)] + limited[std::size_t(a)][std::size_t(c)] +
                     limited[std::size_t(b)][std::size_t(c)] <
                 1)

@@ -6,16 +6,19 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "../src/untangle.hpp"  // the untangling, private to the library
+#include "fae/animator.hpp"
 #include "fae/builtin_plugins.hpp"
 #include "fae/calibration_targets.hpp"
 #include "fae/fdp.hpp"
 #include "fae/head.hpp"
 #include "fae/quad_head.hpp"
 #include "fae/registry.hpp"
+#include "fae/rule_generation.hpp"
 #include "fae/texture_calibration.hpp"
 #include "testing.hpp"
 
@@ -356,6 +359,46 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
       EXPECT_TRUE(r->report.inexact.empty()) << name;
     }
   }
+}
+
+// Rules made anew on a reshaped head hold the jaw together with the lower lip: the quad head
+// calibrated to `extreme`, its jaw wide open (314) and its lower lip's middle sent down (58 at
+// -367, a frame of the xface corpus files) turned a face at the chin over until the jaw took part
+// in the joint limits (docs/movements.md).
+TEST(Calibration, RulesMadeAnewHoldTheJawWithTheLowerLip) {
+  auto quad = quad_head_model();
+  ASSERT_TRUE(quad) << quad.error().message;
+  auto r = calibrate(*quad, target("extreme"), options());
+  ASSERT_TRUE(r) << r.error().message;
+  Diagnostics diag;
+  auto rules = generate_rules(r->model, registry(), RuleOptions{}, diag);
+  ASSERT_TRUE(rules) << rules.error().message;
+  const bool jaw_joined = std::any_of(rules->joints.joints.begin(), rules->joints.joints.end(),
+                                      [](const JointLimits::Joint& j) { return j.a == 3 || j.b == 3; });
+  EXPECT_TRUE(jaw_joined);
+  FapValues values{};
+  values[3] = 314;
+  values[58] = -367;
+  auto turned = [&](const RuleSet& set) {
+    const Animator animator(r->model.mesh, set);
+    std::vector<float> out(animator.vertex_count() * 3);
+    animator.animate(values, out);
+    const Mesh& m = r->model.mesh;
+    int count = 0;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+      auto p = [&](int k) {
+        const auto v = static_cast<std::size_t>(m.F(f, k));
+        return Eigen::Vector3d(out[3 * v], out[3 * v + 1], out[3 * v + 2]);
+      };
+      const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+      count += (b - a).cross(c - a).dot((p(1) - p(0)).cross(p(2) - p(0))) < 0;
+    }
+    return count;
+  };
+  EXPECT_EQ(turned(*rules), 0);
+  RuleSet unjoined = *rules;
+  unjoined.joints = {};
+  EXPECT_GT(turned(unjoined), 0);  // what the limits hold back
 }
 
 TEST(Calibration, PivotsFollowTheField) {

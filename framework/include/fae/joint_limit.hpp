@@ -1,5 +1,6 @@
 #pragma once
-// Joint limits: how far two FAPs that move the same skin can go together (local-stage rules). Each rule is
+// Joint limits: how far two FAPs that move the same skin can go together (local-stage rules, and the
+// jaw's turn of the chin in the rigid-parts stage, applied first as the animator does). Each rule is
 // sound alone over its exact range (fae/sound_range.hpp), but two whose domains share a face (a brow's raise
 // and squeeze, a lip corner's stretch and raise, the two squeezes) can still fold the face between them when
 // sent together near their ends. generate_rules sweeps every such pair along rays of the square of their
@@ -56,8 +57,7 @@ struct JointOptions {
   int refinements = 6;    // bisections
 };
 
-// The joints of a rule set (rules in any order; FAPs with a rule outside the local stage take
-// no part).
+// The joints of a rule set (rules in any order; FAPs with a rule in the head stage take no part).
 JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh,
                               const JointOptions& options);
 
