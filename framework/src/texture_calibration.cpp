@@ -69,15 +69,23 @@ std::vector<char> textured_faces(const Mesh& mesh, TextureProjection projection,
   return out;
 }
 
-int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before,
-                   const MatrixX2d& after) {
-  const std::vector<char> textured = textured_faces(mesh, projection, before);
+namespace {
+
+int count_folds(const Mesh& mesh, const std::vector<char>& textured, const MatrixX2d& before,
+                const MatrixX2d& after) {
   int folds = 0;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
     if (textured[static_cast<std::size_t>(f)] &&
         signed_area(before, mesh, f) * signed_area(after, mesh, f) <= 0)
       ++folds;
   return folds;
+}
+
+}  // namespace
+
+int count_uv_folds(const Mesh& mesh, TextureProjection projection, const MatrixX2d& before,
+                   const MatrixX2d& after) {
+  return count_folds(mesh, textured_faces(mesh, projection, before), before, after);
 }
 
 Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp& fdp,
@@ -122,6 +130,7 @@ Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp
   if (!out.uv.allFinite())
     return make_error(ErrorCode::numerical, src + ": a warped texture coordinate is not finite");
   // Faces the warp folded, unfolded: the texture coordinates as points of the plane z = 0.
+  const std::vector<char> textured = textured_faces(model.mesh, fdp.projection, projected);
   {
     std::vector<char> held(static_cast<std::size_t>(model.mesh.V.rows()), 0), moved(held.size(), 0);
     for (const FdpTexturePoint& t : fdp.texture_coordinates)
@@ -132,8 +141,7 @@ Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp
     plane.V.leftCols<2>() = projected;
     MatrixX3d after = MatrixX3d::Zero(projected.rows(), 3);
     after.leftCols<2>() = out.uv;
-    calibration::untangle_faces(plane, after, held, textured_faces(model.mesh, fdp.projection, projected),
-                                moved);
+    calibration::untangle_faces(plane, after, held, textured, moved);
     out.uv = after.leftCols<2>();
     out.unfolded = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
   }
@@ -143,7 +151,7 @@ Expected<TextureCalibration> calibrate_texture(const FaceModel& model, const Fdp
     const FdpTexturePoint& t = fdp.texture_coordinates[static_cast<std::size_t>(i)];
     out.max_miss = std::max(out.max_miss, (out.uv.row(model.vertex_of(t.id)).transpose() - t.uv).norm());
   }
-  out.folds = count_uv_folds(model.mesh, fdp.projection, projected, out.uv);
+  out.folds = count_folds(model.mesh, textured, projected, out.uv);
   return out;
 }
 

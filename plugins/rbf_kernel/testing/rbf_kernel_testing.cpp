@@ -16,7 +16,7 @@ std::unique_ptr<RbfKernel> make(const PluginDescriptor& descriptor) {
   return std::unique_ptr<RbfKernel>(static_cast<RbfKernel*>(descriptor.create()));
 }
 
-void expect_declarations(const RbfKernel& kernel, const Declared& expected) {
+void expect_declarations(const RbfKernel& kernel, const rbf_plugin::Traits& expected) {
   EXPECT_STREQ(kernel.family(), expected.family);
   EXPECT_EQ(kernel.compact(), expected.compact);
   EXPECT_EQ(kernel.polynomial_degree(), expected.polynomial_degree);

@@ -9,22 +9,16 @@
 #include <utility>
 #include <vector>
 
+#include "../rbf_kernel_plugin.hpp"
 #include "fae/rbf_kernel.hpp"
 
 namespace fae::rbf_testing {
 
 std::unique_ptr<RbfKernel> make(const PluginDescriptor& descriptor);
 
-// What a kernel declares (fae/rbf_kernel.hpp), checked all at once.
-struct Declared {
-  const char* family;
-  bool compact;
-  int polynomial_degree;
-  bool positive_definite;
-  int definiteness_sign;
-  int smoothness;
-};
-void expect_declarations(const RbfKernel& kernel, const Declared& expected);
+// What a kernel declares (fae/rbf_kernel.hpp), checked all at once against the plugins' own
+// record of it (rbf_kernel_plugin.hpp).
+void expect_declarations(const RbfKernel& kernel, const rbf_plugin::Traits& expected);
 
 // Derivatives of phi of order 0..max_order at r = a+ and r = b-, from phi sampled inside
 // (a, b) only (Chebyshev interpolation, 14 nodes: exact for polynomials up to degree 13, the
