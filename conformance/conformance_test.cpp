@@ -40,7 +40,8 @@ class Conformance : public ::testing::TestWithParam<Param> {};
 
 TEST_P(Conformance, CasePasses) {
   const Param& p = GetParam();
-  if (p.case_id.rfind("corpus", 0) == 0) FAE_REQUIRE_CORPUS();
+  // The corpus case, and the calibration suite (its Simple case runs the corpus on calibrated models).
+  if (p.case_id.rfind("corpus", 0) == 0 || p.profile == "calibration") FAE_REQUIRE_CORPUS();
   Registry registry;
   ASSERT_TRUE(add_builtin_plugins(registry));
 #ifdef FAE_DEFAULT_PLUGIN_DIR

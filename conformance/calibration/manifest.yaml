@@ -39,8 +39,8 @@ cases:
 
   - id: simple_on_calibrated
     check: calibration_simple
-    what: the Simple suite, but its corpus case, passes on calibrated models (docs/calibration.md says why not the corpus)
-    targets: [5, 6]                  # extreme, quad
+    what: the whole Simple suite, the corpus of real .fap files included, passes on calibrated models (rules made anew)
+    targets: [0, 5, 6]               # broad, extreme, quad
 
   - id: degenerate_fdps_rejected
     check: calibration_degenerate

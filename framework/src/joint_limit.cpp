@@ -116,27 +116,22 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
   std::vector<int> faces, edges, pair_faces, pair_edges;
   std::vector<std::int32_t> ring;
   std::vector<std::vector<Rule>> local(3);  // the FAPs' rules cut down to `ring`
-  // What a set of FAPs can break together and not alone (each is sound alone within its exact
-  // range): the faces and edges that two of them move. Their rules are cut down to the
-  // vertices those faces' fold test reads.
+  // What a set of FAPs can break together and not fewer of them (each is sound alone within its
+  // exact range, and each pair within its joint): the faces and edges that all of them move. Their
+  // rules are cut down to the vertices those faces' fold test reads.
   auto gather = [&](std::span<const int> faps) {
-    faces.clear();
-    edges.clear();
-    for (std::size_t i = 0; i < faps.size(); ++i)
-      for (std::size_t k = i + 1; k < faps.size(); ++k) {
-        const auto &fi = touched_faces[std::size_t(faps[i])], &fk = touched_faces[std::size_t(faps[k])];
-        const auto &ei = touched_edges[std::size_t(faps[i])], &ek = touched_edges[std::size_t(faps[k])];
-        pair_faces.clear();
-        pair_edges.clear();
-        std::set_intersection(fi.begin(), fi.end(), fk.begin(), fk.end(), std::back_inserter(pair_faces));
-        std::set_intersection(ei.begin(), ei.end(), ek.begin(), ek.end(), std::back_inserter(pair_edges));
-        faces.insert(faces.end(), pair_faces.begin(), pair_faces.end());
-        edges.insert(edges.end(), pair_edges.begin(), pair_edges.end());
-      }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    faces = touched_faces[std::size_t(faps[0])];
+    edges = touched_edges[std::size_t(faps[0])];
+    for (std::size_t i = 1; i < faps.size(); ++i) {
+      const auto &fi = touched_faces[std::size_t(faps[i])], &ei = touched_edges[std::size_t(faps[i])];
+      pair_faces.clear();
+      pair_edges.clear();
+      std::set_intersection(faces.begin(), faces.end(), fi.begin(), fi.end(), std::back_inserter(pair_faces));
+      std::set_intersection(edges.begin(), edges.end(), ei.begin(), ei.end(), std::back_inserter(pair_edges));
+      faces.swap(pair_faces);
+      edges.swap(pair_edges);
+    }
+    if (faces.empty() && edges.empty()) return false;
     mesh.ring_vertices(faces, ring);
     for (const auto& e : edges)
       for (int v : mesh.edges()[static_cast<std::size_t>(e)]) ring.push_back(v);
@@ -146,6 +141,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
       local[i].clear();
       for (const Rule* r : of[static_cast<std::size_t>(faps[i])]) local[i].push_back(restrict_to(*r, ring));
     }
+    return true;
   };
   // How far out along the ray t * ends (t in [0, 1]) the FAPs stay sound together, as the
   // animator's local stage moves them (each rule's displacement from the neutral, added up):
@@ -220,17 +216,17 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
         limited[std::size_t(a)][std::size_t(b)] = limited[std::size_t(b)][std::size_t(a)] = true;
       }
     }
-  // Triples of one feature-point group whose domains meet pairwise and of which one pair at
-  // least is limited already, along each octant's diagonal; the jaw (it meets most of its group
+  // Triples whose domains move a face or an edge in common and of which one pair at least is
+  // limited already, along each octant's diagonal; the jaw (it meets most of the lower face's FAPs
   // over the whole lower face) only in pairs.
   for (int a = kFirstLowLevelFap; a <= kFapCount; ++a)
     for (int b = a + 1; b <= kFapCount; ++b) {
-      if (!meets[std::size_t(a)][std::size_t(b)] || fap_info(a).fdp_group != fap_info(b).fdp_group ||
-          turns_a_part[std::size_t(a)] || turns_a_part[std::size_t(b)])
+      if (!meets[std::size_t(a)][std::size_t(b)] || turns_a_part[std::size_t(a)] ||
+          turns_a_part[std::size_t(b)])
         continue;
       for (int c = b + 1; c <= kFapCount; ++c) {
         if (turns_a_part[std::size_t(c)] || !meets[std::size_t(a)][std::size_t(c)] ||
-            !meets[std::size_t(b)][std::size_t(c)] || fap_info(c).fdp_group != fap_info(a).fdp_group ||
+            !meets[std::size_t(b)][std::size_t(c)] ||
             limited[std::size_t(a)][std::size_t(b)] + limited[std::size_t(a)][std::size_t(c)] +
                     limited[std::size_t(b)][std::size_t(c)] <
                 1)
@@ -241,8 +237,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
           const auto r = range(t.fap[std::size_t(i)]);
           t.low[std::size_t(i)] = r[0], t.high[std::size_t(i)] = r[1];
         }
+        if (!gather(t.fap)) continue;
         bool any = false;
-        gather(t.fap);
         for (int octant = 0; octant < 8; ++octant) {
           const double ends[] = {end_of(a, octant & 4), end_of(b, octant & 2), end_of(c, octant & 1)};
           const float f = ends[0] != 0 && ends[1] != 0 && ends[2] != 0 ? reach(t.fap, ends) : 1.0f;

@@ -290,7 +290,7 @@ TEST(JointLimits, DrawPairsBackAlongTheirRay) {
   j.b = 37;
   j.a_low = -100, j.a_high = 200, j.b_low = -50, j.b_high = 50;
   j.reach.fill(1.0f);
-  j.reach[3 * JointLimits::kAngles + 1] = 0.5f;  // quadrant ++, 45 degrees
+  j.reach[3 * JointLimits::kAngles + JointLimits::kAngles / 2] = 0.5f;  // quadrant ++, 45 degrees
   double a = 200, b = 50;
   JointLimits::apply(j, a, b);
   EXPECT_NEAR(a, 100, 1e-9);

@@ -19,6 +19,7 @@
 #include "fae/quad_head.hpp"
 #include "fae/registry.hpp"
 #include "fae/rule_generation.hpp"
+#include "fae/sound_range.hpp"
 #include "fae/texture_calibration.hpp"
 #include "testing.hpp"
 
@@ -399,6 +400,44 @@ TEST(Calibration, RulesMadeAnewHoldTheJawWithTheLowerLip) {
   RuleSet unjoined = *rules;
   unjoined.joints = {};
   EXPECT_GT(turned(unjoined), 0);  // what the limits hold back
+}
+
+// Three FAPs of different feature-point groups that move one face together (the right lower lid's
+// close, the right inner brow's raise and the brow's squeeze, at the inner corner of the eye) are
+// swept as a triple: on the quad head reshaped to the broad one they fold that face together and
+// not in pairs (values of vreng-jag.fap, frame 45).
+TEST(Calibration, RulesMadeAnewHoldThreeFapsThatMoveOneFace) {
+  auto quad = quad_head_model();
+  ASSERT_TRUE(quad) << quad.error().message;
+  auto r = calibrate(*quad, target("broad"), options());
+  ASSERT_TRUE(r) << r.error().message;
+  Diagnostics diag;
+  auto rules = generate_rules(r->model, registry(), RuleOptions{}, diag);
+  ASSERT_TRUE(rules) << rules.error().message;
+  const auto& triples = rules->joints.triples;
+  EXPECT_TRUE(std::any_of(triples.begin(), triples.end(), [](const JointLimits::Triple& t) {
+    return t.fap == std::array<int, 3>{20, 32, 38};
+  }));
+  FapValues values{};
+  values[20] = 531;
+  values[32] = -254;
+  values[38] = 213;
+  const SoundMesh sound(r->model.mesh);
+  std::vector<int> faces(static_cast<std::size_t>(r->model.mesh.F.rows()));
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
+  auto folds = [&](const RuleSet& set) {
+    const Animator animator(r->model.mesh, set);
+    std::vector<float> out(animator.vertex_count() * 3);
+    animator.animate(values, out);
+    MatrixX3d P(static_cast<Eigen::Index>(animator.vertex_count()), 3);
+    for (Eigen::Index v = 0; v < P.rows(); ++v)
+      for (int k = 0; k < 3; ++k) P(v, k) = out[static_cast<std::size_t>(3 * v + k)];
+    return sound.folds(P, faces);
+  };
+  EXPECT_EQ(folds(*rules), 0);
+  RuleSet pairs_only = *rules;
+  pairs_only.joints.triples.clear();
+  EXPECT_GT(folds(pairs_only), 0);  // what the triple holds back
 }
 
 TEST(Calibration, PivotsFollowTheField) {

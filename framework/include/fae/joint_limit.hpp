@@ -4,8 +4,9 @@
 // sound alone over its exact range (fae/sound_range.hpp), but two whose domains share a face (a brow's raise
 // and squeeze, a lip corner's stretch and raise, the two squeezes) can still fold the face between them when
 // sent together near their ends. generate_rules sweeps every such pair along rays of the square of their
-// exact ranges, and some triples along the diagonals of their cube, and records how far out each ray stays
-// sound; apply() draws the values of a frame back along their ray into that region (docs/movements.md,
+// exact ranges, and every three that move a face in common (of one feature-point group or not: a lid's
+// close with its brow's raise and squeeze) along the diagonals of their cube, and records how far out
+// each ray stays sound; apply() draws the values of a frame back along their ray into that region (docs/movements.md,
 // "Joint limits").
 #include <array>
 #include <vector>
@@ -25,8 +26,8 @@ struct JointLimits {
     // to the square's edge that stays sound (1 on the axes, not stored).
     std::array<float, 4 * kAngles> reach{};
   };
-  // Three FAPs of one feature-point group whose domains meet pairwise (a brow's two raises and
-  // its squeeze), swept along the diagonal of each octant of their ranges' cube.
+  // Three FAPs whose domains move a face in common (a brow's two raises and its squeeze), swept
+  // along the diagonal of each octant of their ranges' cube.
   struct Triple {
     std::array<int, 3> fap{};
     std::array<double, 3> low{}, high{};

@@ -428,15 +428,14 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
       prepared_[name] = std::move(r->model);
       specs.push_back(name);
     }
-  // The Simple suite on the calibrated models, but the corpus case (docs/calibration.md).
+  // The whole Simple suite, its corpus case included, on the calibrated models.
   std::vector<ConformanceLine> calibrated_lines;
   auto emit = emit_;
   Expected<void> result;
   model_override_ = specs;
   emit_ = [&](ConformanceLine l) { calibrated_lines.push_back(std::move(l)); };
   for (const ConformanceCase& sc : simple->cases)
-    if (sc.check != "corpus")
-      if (result = run(sc); !result) break;
+    if (result = run(sc); !result) break;
   emit_ = emit;
   model_override_.clear();
   if (!result) return result;
