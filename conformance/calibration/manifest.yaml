@@ -31,6 +31,11 @@ cases:
     what: the bodies apart from the skin (eyeballs, teeth, tongue, ...) only move (every vertex by one translation)
     tolerance: 1.0e-6                # head heights
 
+  - id: eyelids_over_eyeballs
+    check: calibration_eyeballs
+    what: no skin outside an eyeball before calibration is inside it after (the lids slide over the ball)
+    tolerance: 1.0e-6                # of the eyeball's radius
+
   - id: texture_exact_fold_free
     check: calibration_texture
     what: the texture coordinates of the feature points equal the FDP's, and the warp folds no face

@@ -171,6 +171,44 @@ int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
   return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
 
+int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) {
+  constexpr double kShell = 0.1;  // the clearance kept, at most, in radii
+  const Mesh& mesh = model.mesh;
+  const auto nv = static_cast<std::size_t>(mesh.V.rows());
+  std::vector<char> free(nv, 1), moved(nv, 0);
+  for (const RigidPart& part : model.rigid_parts)
+    for (int v : part.vertices) free[static_cast<std::size_t>(v)] = 0;
+  for (const FdpPoint& p : fdp.points)
+    if (const int v = model.vertex_of(p.id); v >= 0) free[static_cast<std::size_t>(v)] = 0;
+  const int left = model.vertex_of({3, 5}), right = model.vertex_of({3, 6});
+  for (std::size_t i = 0; i < model.rigid_parts.size(); ++i) {
+    const RigidPart& ball = model.rigid_parts[i];
+    const bool holds_pupil = std::any_of(ball.vertices.begin(), ball.vertices.end(),
+                                         [&](int v) { return v == left || v == right; });
+    if (!ball.rigid || !holds_pupil) continue;
+    std::vector<double> d;
+    for (int v : ball.vertices) d.push_back((mesh.V.row(v).transpose() - ball.pivot).norm());
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+    const double r = d[d.size() / 2];
+    const Eigen::Vector3d centre = reshaped.rigid_parts[i].pivot;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (!free[v]) continue;
+      const double clearance = (mesh.V.row(Eigen::Index(v)).transpose() - ball.pivot).norm() - r;
+      if (!(clearance >= 0)) continue;  // inside before
+      const Eigen::Vector3d out = reshaped.mesh.V.row(Eigen::Index(v)).transpose() - centre;
+      const double need = r + std::min(clearance, kShell * r), now = out.norm();
+      if (!(now < need)) continue;
+      // Out along the direction it had from the centre before the warp: the lid lies over the
+      // ball as it did (along the warped direction, pushed lids came out steep at the eye's
+      // corners, and the eyeball thrust folded them sooner).
+      const Eigen::Vector3d before = mesh.V.row(Eigen::Index(v)).transpose() - ball.pivot;
+      reshaped.mesh.V.row(Eigen::Index(v)) = (centre + before * (need / (r + clearance))).transpose();
+      moved[v] = 1;
+    }
+  }
+  return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+}
+
 Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const CalibrationOptions& options) {
   if (options.kernels.empty() || !options.kernels.front())
     return make_error(ErrorCode::invalid_argument, "calibrate: no RBF kernel given");
@@ -297,6 +335,10 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   }
   if (!m.mesh.V.allFinite())
     return make_error(ErrorCode::numerical, context + ": a reshaped vertex is not finite");
+  report.cleared = clear_eyeballs(model, fdp, m);
+  if (report.cleared > 0)
+    report.notes.push_back(
+        fmt::format("{} skin vertices the warp took into an eyeball went back out over it", report.cleared));
   report.untangled = untangle(model, fdp, m.mesh);
   if (report.untangled > 0)
     report.notes.push_back(fmt::format(

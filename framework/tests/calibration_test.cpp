@@ -311,7 +311,7 @@ TEST(Calibration, ItsOwnFeaturePointsChangeNothing) {
   EXPECT_LE((r->model.mesh.V - head().mesh.V).cwiseAbs().maxCoeff(), 1e-9);
 }
 
-TEST(Calibration, AnAffineMapIsReproducedEverywhere) {
+TEST(Calibration, AnAffineMapIsReproducedAwayFromTheEyes) {
   Eigen::Matrix3d a;
   a << 1.1, 0.05, 0, -0.02, 0.95, 0.03, 0, 0.04, 1.2;
   const Eigen::Vector3d b(3, -2, 5);
@@ -322,12 +322,35 @@ TEST(Calibration, AnAffineMapIsReproducedEverywhere) {
   std::vector<char> rigid(static_cast<std::size_t>(head().mesh.V.rows()), 0);
   for (const RigidPart& part : head().rigid_parts)
     for (int v : part.vertices) rigid[static_cast<std::size_t>(v)] = 1;
+  // The eyeballs only move (they are not scaled with the map): the lids the map would take into
+  // them are cleared (clear_eyeballs), and a face that turned over then is turned back. So the map
+  // holds everywhere but near the eyes (within 2 radii of their centres).
+  std::vector<std::pair<Eigen::Vector3d, double>> balls;
+  for (const char* name : {"eye_l", "eye_r"}) {
+    const RigidPart* before = head().rigid_part(name);
+    const RigidPart* after = r->model.rigid_part(name);
+    ASSERT_TRUE(before && after);
+    double radius = 0;
+    for (int v : before->vertices)
+      radius = std::max(radius, (head().mesh.V.row(v).transpose() - before->pivot).norm());
+    balls.emplace_back(after->pivot, radius);
+  }
+  EXPECT_GT(r->report.cleared, 0);
   double worst = 0;
-  for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v)
-    if (!rigid[static_cast<std::size_t>(v)])
-      worst = std::max(
-          worst, (r->model.mesh.V.row(v).transpose() - (a * head().mesh.V.row(v).transpose() + b)).norm());
+  int off = 0;
+  for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v) {
+    if (rigid[static_cast<std::size_t>(v)]) continue;
+    const Eigen::Vector3d p = r->model.mesh.V.row(v).transpose();
+    const double miss = (p - (a * head().mesh.V.row(v).transpose() + b)).norm();
+    if (std::any_of(balls.begin(), balls.end(),
+                    [&](const auto& ball) { return (p - ball.first).norm() < 2 * ball.second; })) {
+      off += miss > 1e-9;
+      continue;
+    }
+    worst = std::max(worst, miss);
+  }
   EXPECT_LE(worst, 1e-9);
+  EXPECT_LE(off, r->report.cleared + r->report.untangled);
 }
 
 TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
@@ -462,6 +485,59 @@ TEST(Calibration, PivotsFollowTheField) {
 
 // A warp that drags one vertex of a grid across its neighbours turns faces over; untangling
 // turns them back (moving it back toward its place) and leaves a rigid part where it was.
+// A skin vertex the warp took into an eyeball goes back out to r + min(its clearance before, r / 10)
+// from the ball's centre, in the direction it had from it before the warp; a transmitted feature
+// point stays where it is; the ball may have moved (its pivot in the reshaped model).
+TEST(Calibration, ClearEyeballsTakesTheSkinBackOutOverTheBall) {
+  const FaceModel& model = head();
+  const RigidPart* ball = model.rigid_part("eye_l");
+  ASSERT_NE(ball, nullptr);
+  std::vector<double> d;
+  for (int v : ball->vertices) d.push_back((model.mesh.V.row(v).transpose() - ball->pivot).norm());
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+  const double r = d[d.size() / 2];
+  std::vector<char> body(static_cast<std::size_t>(model.mesh.V.rows()), 0);
+  for (const RigidPart& p : model.rigid_parts)
+    for (int v : p.vertices) body[static_cast<std::size_t>(v)] = 1;
+  // The skin vertices nearest the ball and second nearest (the upper lid's 3.1 aside).
+  const int lid_point = model.vertex_of({3, 1});
+  std::vector<std::pair<double, int>> near;
+  for (Eigen::Index v = 0; v < model.mesh.V.rows(); ++v)
+    if (!body[static_cast<std::size_t>(v)] && v != lid_point)
+      near.emplace_back((model.mesh.V.row(v).transpose() - ball->pivot).norm() - r, int(v));
+  std::sort(near.begin(), near.end());
+  ASSERT_GE(near.size(), 2u);
+  ASSERT_GE(near[0].first, 0);
+  const Eigen::Vector3d shift(0.5, -0.25, 0.75);  // the whole head moves
+  FaceModel reshaped = model;
+  reshaped.mesh.V.rowwise() += shift.transpose();
+  for (RigidPart& p : reshaped.rigid_parts) p.pivot += shift;
+  const Eigen::Vector3d centre = ball->pivot + shift;
+  auto sink = [&](int v, double depth) {  // to depth * r from the moved centre, off its ray
+    const Eigen::Vector3d ray = (model.mesh.V.row(v).transpose() - ball->pivot).normalized();
+    reshaped.mesh.V.row(v) =
+        (centre + depth * r * (ray + Eigen::Vector3d(0.3, -0.2, 0)).normalized()).transpose();
+  };
+  const int a = near[0].second, b = near[1].second;
+  sink(a, 0.5);
+  sink(b, 0.999);
+  sink(lid_point, 0.9);
+  Fdp fdp;
+  fdp.points.push_back({FeaturePointId{3, 1}, model.feature_point({3, 1}).value(), 0});
+  const MatrixX3d before = reshaped.mesh.V;
+  EXPECT_EQ(clear_eyeballs(model, fdp, reshaped), 2);
+  for (const auto& [clearance, v] : {near[0], near[1]}) {
+    const Eigen::Vector3d out = reshaped.mesh.V.row(v).transpose() - centre;
+    EXPECT_NEAR(out.norm(), r + std::min(clearance, 0.1 * r), 1e-9 * r) << "vertex " << v;
+    const Eigen::Vector3d ray = (model.mesh.V.row(v).transpose() - ball->pivot).normalized();
+    EXPECT_NEAR(out.normalized().dot(ray), 1, 1e-12) << "vertex " << v;
+  }
+  EXPECT_EQ(reshaped.mesh.V.row(lid_point), before.row(lid_point));  // transmitted: held
+  int changed = 0;
+  for (Eigen::Index v = 0; v < before.rows(); ++v) changed += reshaped.mesh.V.row(v) != before.row(v);
+  EXPECT_EQ(changed, 2);
+}
+
 TEST(Calibration, UntangleUndoesFacesTurnedOver) {
   FaceModel model;
   const int n = 5;

@@ -51,6 +51,7 @@ struct CalibrationReport {
   std::vector<FeaturePointId> inexact;
   double rigid_max_miss = 0;
   std::vector<std::string> rigid;  // one line per rigid part: how it was moved
+  int cleared = 0;                 // skin vertices moved back out of an eyeball (clear_eyeballs)
   int untangled = 0;               // free vertices moved to undo faces the warp turned over
   int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees, after that
   Fapu fapu_before, fapu_after;
@@ -69,6 +70,18 @@ struct CalibrationReport {
 // mean displacement; at most 12 rounds (docs/calibration.md, "Untangling"). Returns how many
 // vertices it moved. Part of calibrate(); exposed for its tests.
 int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
+
+// Keeps the skin off the eyeballs (the bodies holding the pupils, 3.5 and 3.6, as the eyeball FAPs
+// turn them): the warp moves an eyeball by one translation and the lids around it as the field
+// goes, which can take them into the ball. A free skin vertex (not a transmitted feature point)
+// outside a ball before the warp and nearer its centre than r + min(c, r / 10) after it (r the
+// ball's radius, the median distance of its vertices from its pivot; c the vertex's clearance
+// before) goes back out to that distance, in the direction it had from the centre before the
+// warp: the lids lie over the ball as they did and keep their thickness, up to a tenth of its
+// radius (docs/calibration.md, "Eyelids").
+// Returns how many vertices it moved. Part of calibrate(), before the untangling; exposed for
+// its tests.
+int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped);
 
 struct Calibration {
   FaceModel model;  // the reshaped model: new positions, pivots, UVs; same topology and semantics

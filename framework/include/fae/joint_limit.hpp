@@ -6,8 +6,8 @@
 // sent together near their ends. generate_rules sweeps every such pair along rays of the square of their
 // exact ranges, and every three that move a face in common (of one feature-point group or not: a lid's
 // close with its brow's raise and squeeze) along the diagonals of their cube, and records how far out
-// each ray stays sound; apply() draws the values of a frame back along their ray into that region (docs/movements.md,
-// "Joint limits").
+// each ray stays sound; apply() draws the values of a frame back along their ray into that region
+// (docs/movements.md, "Joint limits").
 #include <array>
 #include <vector>
 

@@ -149,6 +149,8 @@ Expected<bool> Runner::run_calibration(const ConformanceCase& c) {
     r = calibration_distortion(c);
   else if (c.check == "calibration_rigid")
     r = calibration_rigid(c);
+  else if (c.check == "calibration_eyeballs")
+    r = calibration_eyeballs(c);
   else if (c.check == "calibration_texture")
     r = calibration_texture(c);
   else if (c.check == "calibration_simple")
@@ -381,6 +383,47 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
                          "{:.3g}): largest departure {:.3g} "
                          "head heights (at most {:.3g})",
                          parts, largest, worst, tol));
+      });
+}
+
+Expected<void> Runner::calibration_eyeballs(const ConformanceCase& c) {
+  const double tol = c.number("tolerance", 1e-6);
+  return each_calibration(
+      c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
+        // The eyeballs: the bodies holding the pupils. Their radius: the median distance of
+        // their vertices from their pivot; their centre after: the pivot as calibrate() moved it.
+        std::vector<char> skin(static_cast<std::size_t>(model.mesh.V.rows()), 1);
+        for (const RigidPart& part : model.rigid_parts)
+          for (int v : part.vertices) skin[static_cast<std::size_t>(v)] = 0;
+        const int pupils[] = {model.vertex_of({3, 5}), model.vertex_of({3, 6})};
+        double deepest = 0;
+        int balls = 0, inside = 0;
+        for (std::size_t i = 0; i < model.rigid_parts.size(); ++i) {
+          const RigidPart& ball = model.rigid_parts[i];
+          if (std::none_of(ball.vertices.begin(), ball.vertices.end(),
+                           [&](int v) { return v == pupils[0] || v == pupils[1]; }))
+            continue;
+          ++balls;
+          std::vector<double> d;
+          for (int v : ball.vertices) d.push_back((model.mesh.V.row(v).transpose() - ball.pivot).norm());
+          std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+          const double radius = d[d.size() / 2];
+          const Eigen::Vector3d centre = r.model.rigid_parts[i].pivot;
+          for (Eigen::Index v = 0; v < model.mesh.V.rows(); ++v) {
+            if (!skin[static_cast<std::size_t>(v)] ||
+                (model.mesh.V.row(v).transpose() - ball.pivot).norm() < radius)
+              continue;
+            const double depth = (radius - (r.model.mesh.V.row(v).transpose() - centre).norm()) / radius;
+            if (depth > tol) ++inside;
+            deepest = std::max(deepest, depth);
+          }
+        }
+        line(c, subject, balls > 0 && inside == 0,
+             balls == 0
+                 ? std::string("no eyeball (a body holding 3.5 or 3.6)")
+                 : fmt::format("{} eyeballs: {} skin vertices inside, deepest {:.3g} of the radius (at most "
+                               "{:.3g})",
+                               balls, inside, std::max(0.0, deepest), tol));
       });
 }
 

@@ -93,6 +93,7 @@ class Runner {
   Expected<void> calibration_inversion(const ConformanceCase& c);
   Expected<void> calibration_distortion(const ConformanceCase& c);
   Expected<void> calibration_rigid(const ConformanceCase& c);
+  Expected<void> calibration_eyeballs(const ConformanceCase& c);
   Expected<void> calibration_texture(const ConformanceCase& c);
   Expected<void> calibration_simple(const ConformanceCase& c);
   Expected<void> calibration_degenerate(const ConformanceCase& c);
