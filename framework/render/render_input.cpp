@@ -222,17 +222,18 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
   // One output vertex per (vertex, part) pair in use.
   std::vector<int> first_part(static_cast<std::size_t>(nv), -1);
   std::vector<std::uint32_t> first_index(static_cast<std::size_t>(nv), 0);
-  std::unordered_map<std::uint64_t, std::uint32_t> more;  // (vertex, part) -> index, for later parts
+  // (vertex, part, at u + 1) -> index, for later parts and the seam's wrapped corners
+  std::unordered_map<std::uint64_t, std::uint32_t> more;
   d.indices.reserve(static_cast<std::size_t>(nf) * 3);
   d.vertices.reserve(static_cast<std::size_t>(nv) * kFloatsPerVertex);
-  auto emit = [&](Eigen::Index v, int part) {
+  auto emit = [&](Eigen::Index v, int part, bool wrapped = false) {
     const auto index = static_cast<std::uint32_t>(d.vertices.size() / kFloatsPerVertex);
     Eigen::Vector3d n = smooth.rows() ? Eigen::Vector3d(smooth.row(v)) : Eigen::Vector3d::Zero();
     if (mesh.has_normals() && mesh.N.row(v).norm() > 1e-12) n = mesh.N.row(v).normalized();
     const Eigen::Vector3d p = mesh.V.row(v).transpose() - origin;
     float uv[2] = {0, 0};
     if (d.textured) {
-      uv[0] = static_cast<float>(mesh.UV(v, 0));
+      uv[0] = static_cast<float>(mesh.UV(v, 0) + (wrapped ? 1.0 : 0.0));
       uv[1] = static_cast<float>(mesh.UV(v, 1));
     }
     float s[2] = {0, 0};
@@ -257,10 +258,25 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
     d.vertices.insert(d.vertices.end(), row, row + kFloatsPerVertex);
     return index;
   };
+  // A face across the seam of a texture that wraps around in u takes its corners of u < 0.5 at
+  // u + 1 (fae/mesh.hpp), as vertices of their own.
+  const bool wraps = d.textured && mesh.uv_wraps_u;
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int part = mesh.face_part.size() ? mesh.face_part[f] : 0;
+    const bool seam =
+        wraps && crosses_u_seam(mesh.UV(mesh.F(f, 0), 0), mesh.UV(mesh.F(f, 1), 0), mesh.UV(mesh.F(f, 2), 0));
     for (int k = 0; k < 3; ++k) {
       const Eigen::Index v = mesh.F(f, k);
+      if (seam && mesh.UV(v, 0) < 0.5) {
+        const std::uint64_t key = (static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
+                                   static_cast<std::uint64_t>(part)) *
+                                      2 +
+                                  1;
+        auto [it, added] = more.try_emplace(key, 0);
+        if (added) it->second = emit(v, part, true);
+        d.indices.push_back(it->second);
+        continue;
+      }
       auto& fp = first_part[static_cast<std::size_t>(v)];
       if (fp < 0) {
         fp = part;
@@ -270,8 +286,9 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
         d.indices.push_back(first_index[static_cast<std::size_t>(v)]);
         continue;
       }
-      const std::uint64_t key = static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
-                                static_cast<std::uint64_t>(part);
+      const std::uint64_t key = (static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
+                                 static_cast<std::uint64_t>(part)) *
+                                2;
       auto [it, added] = more.try_emplace(key, 0);
       if (added) it->second = emit(v, part);
       d.indices.push_back(it->second);

@@ -381,6 +381,7 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
     auto tex = calibrate_texture(m, fdp, to);
     if (!tex) return tex.error().with_context(context + ": texture");
     m.mesh.UV = std::move(tex->uv);
+    m.mesh.uv_wraps_u = fdp.projection == TextureProjection::cylindrical;
     report.textured = true;
     report.texture_levels = tex->levels;
     report.texture_max_miss = tex->max_miss;

@@ -228,6 +228,13 @@ Expected<FaceModel> load_model(const std::filesystem::path& file, Diagnostics& d
   model.mesh = std::move(*mesh);
   if (auto r = read_orientation(model, file, root["orientation"]); !r) return r.error();
   if (auto r = apply_orientation(model, file); !r) return r.error();
+  if (const YAML::Node wrap = root["uv_wraps_u"]) {
+    auto w = scalar<bool>(file, wrap, "true or false (the texture wraps around in u)");
+    if (!w) return w.error();
+    if (*w && !model.mesh.has_uv())
+      return yaml_error(file, wrap, "uv_wraps_u: true, but the mesh has no texture coordinates");
+    model.mesh.uv_wraps_u = *w;
+  }
   const Eigen::Index nv = model.mesh.V.rows();
 
   if (root["feature_points"])
@@ -341,6 +348,7 @@ Expected<void> save_model(const FaceModel& model, const std::filesystem::path& f
   const Orientation o = write_mesh_too ? Orientation{} : model.orientation;
   out << YAML::Key << "orientation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "up"
       << YAML::Value << o.up << YAML::Key << "front" << YAML::Value << o.front << YAML::EndMap;
+  if (model.mesh.uv_wraps_u) out << YAML::Key << "uv_wraps_u" << YAML::Value << true;
   auto R = o.rotation();
   if (!R) return R.error();
   const Eigen::Matrix3d back = R->transpose();  // standard frame -> file frame

@@ -58,12 +58,9 @@ std::vector<char> textured_faces(const Mesh& mesh, TextureProjection projection,
     if (!(normal.norm() > 0) || !(outward.norm() > 0) ||
         normal.dot(outward) < 0.2 * normal.norm() * outward.norm())
       continue;
-    double umin = 1e300, umax = -1e300;
-    for (int k = 0; k < 3; ++k) {
-      umin = std::min(umin, before(mesh.F(f, k), 0));
-      umax = std::max(umax, before(mesh.F(f, k), 0));
-    }
-    if (projection == TextureProjection::cylindrical && umax - umin > 0.5) continue;  // across the seam
+    if (projection == TextureProjection::cylindrical &&
+        crosses_u_seam(before(mesh.F(f, 0), 0), before(mesh.F(f, 1), 0), before(mesh.F(f, 2), 0)))
+      continue;
     out[static_cast<std::size_t>(f)] = 1;
   }
   return out;

@@ -688,6 +688,8 @@ TEST(TextureCalibration, ExactAndFoldFreeForBothProjections) {
               0)
         << name;
     EXPECT_EQ(r->report.uv_folds, 0);
+    // A cylindrical texture wraps around in u (its seam at the back of the head); a planar one not.
+    EXPECT_EQ(r->model.mesh.uv_wraps_u, t.projection == TextureProjection::cylindrical) << name;
   }
 }
 

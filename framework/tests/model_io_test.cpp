@@ -73,6 +73,22 @@ TEST(ModelFile, OrientationTurnsTheMeshIntoTheStandardFrame) {
   EXPECT_NEAR(m->mesh.V(1, 0), 1, 1e-12);
 }
 
+// uv_wraps_u is written when set and read back; absent, it is false.
+TEST(ModelFile, TextureWrappingInUWritesAndReadsBack) {
+  auto head = build_head({2000, {}});
+  ASSERT_TRUE(head);
+  head->mesh.UV = head->mesh.V.leftCols(2) / 1000.0;  // any texture coordinates
+  testing::TempDir tmp;
+  for (bool wraps : {true, false}) {
+    head->mesh.uv_wraps_u = wraps;
+    ASSERT_TRUE(save_model(*head, tmp.path() / "model.yaml", tmp.path() / "head.obj"));
+    Diagnostics diag;
+    auto back = load_model(tmp.path() / "model.yaml", diag);
+    ASSERT_TRUE(back) << back.error().message;
+    EXPECT_EQ(back->mesh.uv_wraps_u, wraps);
+  }
+}
+
 struct BadCase {
   const char* yaml;
   std::vector<const char*> expect;
@@ -105,6 +121,8 @@ TEST(ModelFile, BadFilesNameTheFileLineAndProblem) {
        {"m.yaml:4", "no part 'eyeball'"}},
       {"fae_semantics: 1\nmesh: t.obj\nbodies:\n  eye_l: {vertices: \"0-3\"}\n", {"pivot"}},
       {"fae_semantics: [1\n", {"m.yaml:"}},
+      {"fae_semantics: 1\nmesh: t.obj\nuv_wraps_u: true\n", {"m.yaml:3", "no texture coordinates"}},
+      {"fae_semantics: 1\nmesh: t.obj\nuv_wraps_u: often\n", {"m.yaml:3", "true or false"}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.yaml);

@@ -1,7 +1,7 @@
 #pragma once
 // A triangle mesh: V (#V x 3, model units), F (#F x 3, 0-based vertex indices, counter-
-// clockwise seen from outside), optional per-vertex UV (#V x 2) and normals (#V x 3), and
-// named parts (each face belongs to one part; part 0 when there are none).
+// clockwise seen from outside), optional per-vertex UV (#V x 2, wrapping around in u or not) and
+// normals (#V x 3), and named parts (each face belongs to one part; part 0 when there are none).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -15,7 +15,10 @@ using MatrixX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 struct Mesh {
   MatrixX3d V;
   MatrixX3i F;
-  MatrixX2d UV;                         // empty, or one row per vertex
+  MatrixX2d UV;  // empty, or one row per vertex
+  // The texture wraps around in u (a cylindrical projection): u and u + 1 are one place, and a
+  // face whose u spans more than one half crosses the seam (crosses_u_seam).
+  bool uv_wraps_u = false;
   MatrixX3d N;                          // empty, or one row per vertex
   std::vector<std::string> part_names;  // empty means one unnamed part
   Eigen::VectorXi face_part;            // empty, or one part index per face
@@ -27,5 +30,13 @@ struct Mesh {
   // Index of the part called name, or -1.
   int part_index(const std::string& name) const;
 };
+
+// A face of texture coordinates u0, u1, u2 on a texture that wraps around in u crosses the seam
+// when they span more than one half: it is drawn with its corners of u < 0.5 at u + 1.
+inline bool crosses_u_seam(double u0, double u1, double u2) {
+  const double lo = u0 < u1 ? (u0 < u2 ? u0 : u2) : (u1 < u2 ? u1 : u2);
+  const double hi = u0 > u1 ? (u0 > u2 ? u0 : u2) : (u1 > u2 ? u1 : u2);
+  return hi - lo > 0.5;
+}
 
 }  // namespace fae

@@ -290,6 +290,35 @@ TEST(RenderInput, VerticesSharedByTwoPartsAreSplit) {
             4u * render_detail::kFloatsPerVertex);
 }
 
+// A texture that wraps around in u: a face across its seam (u 0.9 and 0.1) is drawn with its
+// corner of u < 0.5 at u + 1 (a vertex of its own), so it spans 0.2 of the texture, not 0.8;
+// without the flag the UVs are as given.
+TEST(RenderInput, FacesAcrossTheSeamOfAWrappingTextureTakeTheirLowCornersAtUPlusOne) {
+  Mesh square = testing::quad();
+  square.UV << 0.9, 0, 0.1, 0, 0.1, 1, 0.9, 1;  // faces (0 1 2) and (0 2 3) both cross
+  square.uv_wraps_u = true;
+  Image texture(4, 4);
+  RenderOptions o;
+  o.texture = &texture;
+  const auto d = render_detail::build_draw_data(square, o, Eigen::Vector3d::Zero());
+  auto u_of = [&](std::uint32_t index) { return d.vertices[index * render_detail::kFloatsPerVertex + 6]; };
+  ASSERT_EQ(d.indices.size(), 6u);
+  for (std::size_t f = 0; f < 2; ++f) {
+    float lo = 10, hi = -10;
+    for (std::size_t k = 0; k < 3; ++k) {
+      lo = std::min(lo, u_of(d.indices[3 * f + k]));
+      hi = std::max(hi, u_of(d.indices[3 * f + k]));
+    }
+    EXPECT_NEAR(hi - lo, 0.2f, 1e-6f) << "face " << f;
+    EXPECT_NEAR(lo, 0.9f, 1e-6f) << "face " << f;
+  }
+  EXPECT_EQ(d.vertices.size(), 4u * render_detail::kFloatsPerVertex);  // 1 and 2 only ever at u + 1
+  EXPECT_EQ(d.indices[2], d.indices[4]);  // vertex 2, wrapped, shared by the two faces
+  square.uv_wraps_u = false;
+  const auto plain = render_detail::build_draw_data(square, o, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(plain.vertices[plain.indices[1] * render_detail::kFloatsPerVertex + 6], 0.1f, 1e-6f);
+}
+
 // ---------------------------------------------------------------- colours, texture, scalar
 
 TEST(Render, PartColoursShowWhereTheirPartsAre) {
