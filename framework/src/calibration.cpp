@@ -158,7 +158,7 @@ Expected<void> use_kernels(CalibrationOptions& options, const Registry& registry
   return {};
 }
 
-int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
+Untangled untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
   const Mesh& mesh = model.mesh;
   const auto nv = static_cast<std::size_t>(mesh.V.rows());
   // Held: the transmitted feature points (exact) and the bodies (one translation each).
@@ -167,8 +167,10 @@ int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped) {
     if (const int v = model.vertex_of(p.id); v >= 0) held[static_cast<std::size_t>(v)] = 1;
   for (const RigidPart& part : model.rigid_parts)
     for (int v : part.vertices) held[static_cast<std::size_t>(v)] = 1;
-  calibration::untangle_faces(mesh, reshaped.V, held, {}, moved);
-  return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  Untangled out;
+  out.turned = calibration::untangle_faces(mesh, reshaped.V, held, {}, moved);
+  out.moved = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  return out;
 }
 
 int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) {
@@ -339,7 +341,9 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   if (report.cleared > 0)
     report.notes.push_back(
         fmt::format("{} skin vertices the warp took into an eyeball went back out over it", report.cleared));
-  report.untangled = untangle(model, fdp, m.mesh);
+  const Untangled untangled = untangle(model, fdp, m.mesh);
+  report.untangled = untangled.moved;
+  report.inverted_faces = untangled.turned;
   if (report.untangled > 0)
     report.notes.push_back(fmt::format(
         "{} vertices of faces the warp turned over were moved to turn them back", report.untangled));
@@ -362,14 +366,6 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
               "most {:.3g}){}",
               where(fdp, p), p.id.str(), miss, options.tolerance,
               report.notes.empty() ? std::string() : fmt::format("; {}", fmt::join(report.notes, "; "))));
-  }
-  // Faces turned over.
-  for (Eigen::Index f = 0; f < m.mesh.F.rows(); ++f) {
-    auto normal = [&](const MatrixX3d& v) {
-      const Eigen::Vector3d a = v.row(m.mesh.F(f, 0)), b = v.row(m.mesh.F(f, 1)), c = v.row(m.mesh.F(f, 2));
-      return Eigen::Vector3d((b - a).cross(c - a));
-    };
-    if (normal(model.mesh.V).dot(normal(m.mesh.V)) < 0) ++report.inverted_faces;
   }
   if (auto f = model.fapu()) report.fapu_before = *f;
   auto fapu = m.fapu();

@@ -385,6 +385,20 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
   }
 }
 
+// Faces of `model` folded (fae/sound_range.hpp: a face whose normal opposes its neighbours',
+// as the Simple suite counts them) by FAP `values` under `rules`.
+int folds_under(const FaceModel& model, const RuleSet& rules, const FapValues& values) {
+  const Animator animator(model.mesh, rules);
+  std::vector<float> out(animator.vertex_count() * 3);
+  animator.animate(values, out);
+  MatrixX3d P(static_cast<Eigen::Index>(animator.vertex_count()), 3);
+  for (Eigen::Index v = 0; v < P.rows(); ++v)
+    for (int k = 0; k < 3; ++k) P(v, k) = out[static_cast<std::size_t>(3 * v + k)];
+  std::vector<int> faces(static_cast<std::size_t>(model.mesh.F.rows()));
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
+  return SoundMesh(model.mesh).folds(P, faces);
+}
+
 // Rules made anew on a reshaped head hold the jaw together with the lower lip: the quad head
 // calibrated to `extreme`, its jaw wide open (314) and its lower lip's middle sent down (58 at
 // -367, a frame of the xface corpus files) turned a face at the chin over until the jaw took part
@@ -403,26 +417,10 @@ TEST(Calibration, RulesMadeAnewHoldTheJawWithTheLowerLip) {
   FapValues values{};
   values[3] = 314;
   values[58] = -367;
-  auto turned = [&](const RuleSet& set) {
-    const Animator animator(r->model.mesh, set);
-    std::vector<float> out(animator.vertex_count() * 3);
-    animator.animate(values, out);
-    const Mesh& m = r->model.mesh;
-    int count = 0;
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      auto p = [&](int k) {
-        const auto v = static_cast<std::size_t>(m.F(f, k));
-        return Eigen::Vector3d(out[3 * v], out[3 * v + 1], out[3 * v + 2]);
-      };
-      const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-      count += (b - a).cross(c - a).dot((p(1) - p(0)).cross(p(2) - p(0))) < 0;
-    }
-    return count;
-  };
-  EXPECT_EQ(turned(*rules), 0);
+  EXPECT_EQ(folds_under(r->model, *rules, values), 0);
   RuleSet unjoined = *rules;
   unjoined.joints = {};
-  EXPECT_GT(turned(unjoined), 0);  // what the limits hold back
+  EXPECT_GT(folds_under(r->model, unjoined, values), 0);  // what the limits hold back
 }
 
 // Three FAPs of different feature-point groups that move one face together (the right lower lid's
@@ -445,22 +443,10 @@ TEST(Calibration, RulesMadeAnewHoldThreeFapsThatMoveOneFace) {
   values[20] = 531;
   values[32] = -254;
   values[38] = 213;
-  const SoundMesh sound(r->model.mesh);
-  std::vector<int> faces(static_cast<std::size_t>(r->model.mesh.F.rows()));
-  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
-  auto folds = [&](const RuleSet& set) {
-    const Animator animator(r->model.mesh, set);
-    std::vector<float> out(animator.vertex_count() * 3);
-    animator.animate(values, out);
-    MatrixX3d P(static_cast<Eigen::Index>(animator.vertex_count()), 3);
-    for (Eigen::Index v = 0; v < P.rows(); ++v)
-      for (int k = 0; k < 3; ++k) P(v, k) = out[static_cast<std::size_t>(3 * v + k)];
-    return sound.folds(P, faces);
-  };
-  EXPECT_EQ(folds(*rules), 0);
+  EXPECT_EQ(folds_under(r->model, *rules, values), 0);
   RuleSet pairs_only = *rules;
   pairs_only.joints.triples.clear();
-  EXPECT_GT(folds(pairs_only), 0);  // what the triple holds back
+  EXPECT_GT(folds_under(r->model, pairs_only, values), 0);  // what the triple holds back
 }
 
 TEST(Calibration, PivotsFollowTheField) {
@@ -481,10 +467,6 @@ TEST(Calibration, PivotsFollowTheField) {
   EXPECT_LE((p1 - (a * p0 + b)).norm(), 1e-9);
 }
 
-// ---- texture -----------------------------------------------------------------------------
-
-// A warp that drags one vertex of a grid across its neighbours turns faces over; untangling
-// turns them back (moving it back toward its place) and leaves a rigid part where it was.
 // A skin vertex the warp took into an eyeball goes back out to r + min(its clearance before, r / 10)
 // from the ball's centre, in the direction it had from it before the warp; a transmitted feature
 // point stays where it is; the ball may have moved (its pivot in the reshaped model).
@@ -538,6 +520,10 @@ TEST(Calibration, ClearEyeballsTakesTheSkinBackOutOverTheBall) {
   EXPECT_EQ(changed, 2);
 }
 
+// ---- texture -----------------------------------------------------------------------------
+
+// A warp that drags one vertex of a grid across its neighbours turns faces over; untangling
+// turns them back (moving it back toward its place) and leaves a rigid part where it was.
 TEST(Calibration, UntangleUndoesFacesTurnedOver) {
   FaceModel model;
   const int n = 5;
@@ -573,7 +559,9 @@ TEST(Calibration, UntangleUndoesFacesTurnedOver) {
     return count;
   };
   ASSERT_GT(turned(reshaped), 0);
-  EXPECT_GT(untangle(model, Fdp{}, reshaped), 0);
+  const Untangled u = untangle(model, Fdp{}, reshaped);
+  EXPECT_GT(u.moved, 0);
+  EXPECT_EQ(u.turned, 0);
   EXPECT_EQ(turned(reshaped), 0);
   EXPECT_EQ(reshaped.V.row(0), Eigen::RowVector3d(0.1, -0.2, 0));
   EXPECT_LT(reshaped.V(centre, 0), 3.6);

@@ -53,7 +53,7 @@ struct CalibrationReport {
   std::vector<std::string> rigid;  // one line per rigid part: how it was moved
   int cleared = 0;                 // skin vertices moved back out of an eyeball (clear_eyeballs)
   int untangled = 0;               // free vertices moved to undo faces the warp turned over
-  int inverted_faces = 0;          // faces whose normal turned by more than 90 degrees, after that
+  int inverted_faces = 0;          // faces whose normal turned by 90 degrees or more, after that
   Fapu fapu_before, fapu_after;
   // Texture (when done).
   bool textured = false;
@@ -67,9 +67,13 @@ struct CalibrationReport {
 // not on a rigid part): each free vertex of such a face goes to the nearest position at which
 // every face around it faces as it did (with a tenth of its area, scaled), and faces that stay
 // turned over have their free vertices, and a ring wider each round, take their neighbours'
-// mean displacement; at most 12 rounds (docs/calibration.md, "Untangling"). Returns how many
-// vertices it moved. Part of calibrate(); exposed for its tests.
-int untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
+// mean displacement; at most 12 rounds (docs/calibration.md, "Untangling"). Part of calibrate();
+// exposed for its tests.
+struct Untangled {
+  int moved = 0;   // free vertices moved
+  int turned = 0;  // faces left turned over (normal against its normal before)
+};
+Untangled untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 
 // Keeps the skin off the eyeballs (the bodies holding the pupils, 3.5 and 3.6, as the eyeball FAPs
 // turn them): the warp moves an eyeball by one translation and the lids around it as the field
