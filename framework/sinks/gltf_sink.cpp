@@ -198,11 +198,34 @@ class GltfSink final : public FrameSink {
     }
     if (auto ok = spool_.open(spool_path_); !ok) return check_.error(ok.error().code, ok.error().message);
 
-    // The neutral mesh.
-    nv_ = static_cast<std::size_t>(neutral.vertex_count());
+    // The neutral mesh. A texture that wraps around in u (fae/mesh.hpp): the corners of u < 0.5
+    // of a face across the seam are copies of their vertex at u + 1, after the mesh's vertices;
+    // each frame moves a copy as its vertex.
+    mesh_nv_ = static_cast<std::size_t>(neutral.vertex_count());
+    std::vector<std::int64_t> copy_of;  // vertex -> its copy at u + 1, -1: none
+    const bool wraps = neutral.uv_wraps_u && neutral.has_uv();
+    auto seam = [&](Eigen::Index f) {
+      return wraps && crosses_u_seam(neutral.UV(neutral.F(f, 0), 0), neutral.UV(neutral.F(f, 1), 0),
+                                     neutral.UV(neutral.F(f, 2), 0));
+    };
+    if (wraps) {
+      copy_of.assign(mesh_nv_, -1);
+      for (Eigen::Index f = 0; f < neutral.face_count(); ++f)
+        if (seam(f))
+          for (int c = 0; c < 3; ++c) {
+            const auto v = static_cast<std::size_t>(neutral.F(f, c));
+            if (neutral.UV(Eigen::Index(v), 0) < 0.5 && copy_of[v] < 0) {
+              copy_of[v] = static_cast<std::int64_t>(mesh_nv_ + seam_source_.size());
+              seam_source_.push_back(static_cast<std::uint32_t>(v));
+            }
+          }
+    }
+    nv_ = mesh_nv_ + seam_source_.size();
+    auto source = [&](std::size_t v) { return v < mesh_nv_ ? v : std::size_t(seam_source_[v - mesh_nv_]); };
     neutral_.resize(3 * nv_);
     for (std::size_t v = 0; v < nv_; ++v)
-      for (int c = 0; c < 3; ++c) neutral_[3 * v + c] = static_cast<float>(neutral.V(Eigen::Index(v), c));
+      for (int c = 0; c < 3; ++c)
+        neutral_[3 * v + c] = static_cast<float>(neutral.V(Eigen::Index(source(v)), c));
     for (int c = 0; c < 3; ++c) {
       pos_min_[c] = pos_max_[c] = neutral_[c];
       for (std::size_t v = 0; v < nv_; ++v) {
@@ -217,9 +240,10 @@ class GltfSink final : public FrameSink {
     const MatrixX3d computed = vertex_normals(neutral);
     std::vector<float> normals(3 * nv_);
     for (std::size_t v = 0; v < nv_; ++v) {
+      const auto at = Eigen::Index(source(v));
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      if (neutral.has_normals()) n = neutral.N.row(Eigen::Index(v)).transpose();
-      if (!(n.norm() > 1e-12)) n = computed.row(Eigen::Index(v)).transpose();
+      if (neutral.has_normals()) n = neutral.N.row(at).transpose();
+      if (!(n.norm() > 1e-12)) n = computed.row(at).transpose();
       if (!(n.norm() > 1e-12)) n = Eigen::Vector3d::UnitZ();
       n.normalize();
       for (int c = 0; c < 3; ++c) normals[3 * v + c] = static_cast<float>(n[c]);
@@ -230,8 +254,9 @@ class GltfSink final : public FrameSink {
       // glTF's texture origin is the image's top-left corner; FAE's v = 0 is its bottom row.
       std::vector<float> uv(2 * nv_);
       for (std::size_t v = 0; v < nv_; ++v) {
-        uv[2 * v] = static_cast<float>(neutral.UV(Eigen::Index(v), 0));
-        uv[2 * v + 1] = static_cast<float>(1.0 - neutral.UV(Eigen::Index(v), 1));
+        const auto at = Eigen::Index(source(v));
+        uv[2 * v] = static_cast<float>(neutral.UV(at, 0) + (v < mesh_nv_ ? 0.0 : 1.0));
+        uv[2 * v + 1] = static_cast<float>(1.0 - neutral.UV(at, 1));
       }
       uv_view_ = add_view(uv.data(), uv.size() * sizeof(float), kArrayBuffer);
     }
@@ -241,8 +266,13 @@ class GltfSink final : public FrameSink {
     std::vector<std::vector<std::uint32_t>> indices(static_cast<std::size_t>(parts));
     for (Eigen::Index f = 0; f < neutral.face_count(); ++f) {
       const int p = neutral.face_part.size() ? neutral.face_part[f] : 0;
-      for (int c = 0; c < 3; ++c)
-        indices[static_cast<std::size_t>(p)].push_back(static_cast<std::uint32_t>(neutral.F(f, c)));
+      const bool across = seam(f);
+      for (int c = 0; c < 3; ++c) {
+        const auto v = static_cast<std::size_t>(neutral.F(f, c));
+        const bool copy = across && neutral.UV(Eigen::Index(v), 0) < 0.5;
+        indices[static_cast<std::size_t>(p)].push_back(
+            static_cast<std::uint32_t>(copy ? static_cast<std::size_t>(copy_of[v]) : v));
+      }
     }
     for (int p = 0; p < parts; ++p) {
       auto& list = indices[static_cast<std::size_t>(p)];
@@ -291,8 +321,9 @@ class GltfSink final : public FrameSink {
     delta_index_.clear();
     delta_value_.clear();
     for (std::size_t v = 0; v < nv_; ++v) {
-      const float d[3] = {positions[3 * v] - neutral_[3 * v], positions[3 * v + 1] - neutral_[3 * v + 1],
-                          positions[3 * v + 2] - neutral_[3 * v + 2]};
+      const std::size_t s = v < mesh_nv_ ? v : seam_source_[v - mesh_nv_];
+      const float d[3] = {positions[3 * s] - neutral_[3 * v], positions[3 * s + 1] - neutral_[3 * v + 1],
+                          positions[3 * s + 2] - neutral_[3 * v + 2]};
       if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
       delta_index_.push_back(static_cast<std::uint32_t>(v));
       delta_value_.insert(delta_value_.end(), d, d + 3);
@@ -318,8 +349,10 @@ class GltfSink final : public FrameSink {
     } else {
       rec.sparse = 0;
       delta_value_.resize(3 * nv_);
-      for (std::size_t v = 0; v < nv_; ++v)
-        for (int c = 0; c < 3; ++c) delta_value_[3 * v + c] = positions[3 * v + c] - neutral_[3 * v + c];
+      for (std::size_t v = 0; v < nv_; ++v) {
+        const std::size_t s = v < mesh_nv_ ? v : seam_source_[v - mesh_nv_];
+        for (int c = 0; c < 3; ++c) delta_value_[3 * v + c] = positions[3 * s + c] - neutral_[3 * v + c];
+      }
       spool_.write(delta_value_.data(), delta_value_.size() * sizeof(float));
     }
     records_.push_back(rec);
@@ -448,9 +481,13 @@ class GltfSink final : public FrameSink {
                 : fmt::format("{} morph targets, one per frame", K);
     const std::uintmax_t bytes =
         detail::file_size_or_zero(options_.file) + (glb_ ? 0 : detail::file_size_or_zero(spool_path_));
-    report_.push_back(fmt::format("{}: glTF 2.0{}, {} vertices, {} primitives, {}, {}",
+    const std::string copies =
+        seam_source_.empty()
+            ? std::string()
+            : fmt::format(" ({} repeated at u + 1 across the texture's seam)", seam_source_.size());
+    report_.push_back(fmt::format("{}: glTF 2.0{}, {} vertices{}, {} primitives, {}, {}",
                                   options_.file.string(),
-                                  glb_ ? " binary" : fmt::format(" with {}", bin_name_), nv_,
+                                  glb_ ? " binary" : fmt::format(" with {}", bin_name_), nv_, copies,
                                   primitives_.size(), what, detail::human_bytes(bytes)));
     std::vector<FrameRecord>().swap(records_);
     return {};
@@ -623,7 +660,9 @@ class GltfSink final : public FrameSink {
   detail::OutputFile spool_;
   std::int64_t stride_ = 1;  // frames written: every stride_-th that arrives
 
-  std::size_t nv_ = 0;
+  std::size_t nv_ = 0;                      // vertices written: the mesh's, then the seam's copies
+  std::size_t mesh_nv_ = 0;                 // the mesh's
+  std::vector<std::uint32_t> seam_source_;  // the vertex each copy repeats
   std::vector<float> neutral_;
   float pos_min_[3] = {0, 0, 0}, pos_max_[3] = {0, 0, 0};
   std::vector<BufferView> views_;  // of the neutral mesh

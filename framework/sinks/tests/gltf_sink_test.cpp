@@ -207,6 +207,57 @@ TEST(GltfSink, PartsArePrimitivesWithTheirFacesAndColours) {
   }
 }
 
+// A texture that wraps around in u: each face across the seam (its u spanning more than one
+// half) takes its corners of u < 0.5 from copies of their vertices at u + 1, written after the
+// mesh's vertices; every frame moves a copy exactly as its vertex.
+TEST(GltfSink, FacesAcrossTheSeamOfAWrappingTextureUseCopiesAtUPlusOne) {
+  testing::TempDir dir;
+  SinkRun run;
+  Mesh cube = sink_cube();  // u = 0.125 i: faces holding vertex 0 and 7 span more than one half
+  cube.uv_wraps_u = true;
+  write_and_load(dir.path() / "anim.gltf", cube, 3, 3, 1500, run);
+  ASSERT_TRUE(run.asset.problems.empty()) << problems_of(run.asset);
+  const auto& prims = run.asset.doc["meshes"][0]["primitives"];
+  const auto uv = testing::accessor_floats(run.asset, prims[0]["attributes"]["TEXCOORD_0"].get<int>());
+  const auto neutral = testing::accessor_floats(run.asset, prims[0]["attributes"]["POSITION"].get<int>());
+  const std::size_t written = uv.size() / 2;
+  ASSERT_GT(written, 8u);
+  // Each copy: at a mesh vertex's position, with its u + 1 and its v.
+  std::vector<int> source(written, -1);
+  for (std::size_t w = 0; w < written; ++w) {
+    for (int v = 0; v < 8 && source[w] < 0; ++v)
+      if (neutral[3 * w] == float(cube.V(v, 0)) && neutral[3 * w + 1] == float(cube.V(v, 1)) &&
+          neutral[3 * w + 2] == float(cube.V(v, 2)))
+        source[w] = v;
+    ASSERT_GE(source[w], 0) << "written vertex " << w;
+    const int v = source[w];
+    EXPECT_FLOAT_EQ(uv[2 * w], float(cube.UV(v, 0) + (w < 8 ? 0.0 : 1.0))) << w;
+    EXPECT_FLOAT_EQ(uv[2 * w + 1], float(1.0 - cube.UV(v, 1))) << w;
+  }
+  // Every face: the mesh's corners, none of them spanning more than one half in u.
+  std::size_t face = 0;
+  for (const auto& prim : prims) {
+    const auto indices = testing::accessor_uints(run.asset, prim["indices"].get<int>());
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3, ++face) {
+      float lo = 10, hi = -10;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::uint32_t w = indices[i + c];
+        ASSERT_LT(w, written);
+        lo = std::min(lo, uv[2 * w]);
+        hi = std::max(hi, uv[2 * w]);
+      }
+      EXPECT_LE(hi - lo, 0.5f) << "face " << face;
+    }
+  }
+  // The copies move with their vertices in every target.
+  for (const auto& target : prims[0]["targets"]) {
+    const auto delta = testing::accessor_floats(run.asset, target["POSITION"].get<int>());
+    for (std::size_t w = 8; w < written; ++w)
+      for (std::size_t c = 0; c < 3; ++c)
+        EXPECT_EQ(delta[3 * w + c], delta[3 * std::size_t(source[w]) + c]) << "copy " << w;
+  }
+}
+
 TEST(GltfSink, WithoutUvsThereIsNoTexcoord) {
   testing::TempDir dir;
   SinkRun run;
