@@ -224,6 +224,12 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
   std::vector<std::uint32_t> first_index(static_cast<std::size_t>(nv), 0);
   // (vertex, part, at u + 1) -> index, for later parts and the seam's wrapped corners
   std::unordered_map<std::uint64_t, std::uint32_t> more;
+  auto key = [&](Eigen::Index v, int part, bool wrapped) {
+    return (static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
+            static_cast<std::uint64_t>(part)) *
+               2 +
+           (wrapped ? 1 : 0);
+  };
   d.indices.reserve(static_cast<std::size_t>(nf) * 3);
   d.vertices.reserve(static_cast<std::size_t>(nv) * kFloatsPerVertex);
   auto emit = [&](Eigen::Index v, int part, bool wrapped = false) {
@@ -268,11 +274,7 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
     for (int k = 0; k < 3; ++k) {
       const Eigen::Index v = mesh.F(f, k);
       if (seam && mesh.UV(v, 0) < 0.5) {
-        const std::uint64_t key = (static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
-                                   static_cast<std::uint64_t>(part)) *
-                                      2 +
-                                  1;
-        auto [it, added] = more.try_emplace(key, 0);
+        auto [it, added] = more.try_emplace(key(v, part, true), 0);
         if (added) it->second = emit(v, part, true);
         d.indices.push_back(it->second);
         continue;
@@ -286,10 +288,7 @@ DrawData build_draw_data(const Mesh& mesh, const RenderOptions& options, const E
         d.indices.push_back(first_index[static_cast<std::size_t>(v)]);
         continue;
       }
-      const std::uint64_t key = (static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(parts) +
-                                 static_cast<std::uint64_t>(part)) *
-                                2;
-      auto [it, added] = more.try_emplace(key, 0);
+      auto [it, added] = more.try_emplace(key(v, part, false), 0);
       if (added) it->second = emit(v, part);
       d.indices.push_back(it->second);
     }

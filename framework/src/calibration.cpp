@@ -188,10 +188,7 @@ int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) 
     const bool holds_pupil = std::any_of(ball.vertices.begin(), ball.vertices.end(),
                                          [&](int v) { return v == left || v == right; });
     if (!ball.rigid || !holds_pupil) continue;
-    std::vector<double> d;
-    for (int v : ball.vertices) d.push_back((mesh.V.row(v).transpose() - ball.pivot).norm());
-    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-    const double r = d[d.size() / 2];
+    const double r = body_radius(mesh, ball);
     const Eigen::Vector3d centre = reshaped.rigid_parts[i].pivot;
     for (std::size_t v = 0; v < nv; ++v) {
       if (!free[v]) continue;

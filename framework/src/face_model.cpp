@@ -50,6 +50,15 @@ std::optional<Eigen::Vector3d> FaceModel::feature_point(FeaturePointId id) const
   return Eigen::Vector3d(mesh.V.row(v).transpose());
 }
 
+double body_radius(const Mesh& mesh, const RigidPart& body) {
+  if (body.vertices.empty()) return 0;
+  std::vector<double> d;
+  d.reserve(body.vertices.size());
+  for (int v : body.vertices) d.push_back((mesh.V.row(v).transpose() - body.pivot).norm());
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
 const RigidPart* FaceModel::rigid_part(const std::string& name) const {
   for (const auto& r : rigid_parts)
     if (r.name == name) return &r;

@@ -70,10 +70,7 @@ void add_lid_followers(const FaceModel& model, int fap, const std::vector<int>& 
   for (const RigidPart& b : model.rigid_parts)
     if (b.vertices == ball) body = &b;
   if (!body) return;
-  std::vector<double> r;
-  for (int v : ball) r.push_back((model.mesh.V.row(v).transpose() - body->pivot).norm());
-  std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
-  const double radius = r[r.size() / 2];
+  const double radius = body_radius(model.mesh, *body);
   if (!(radius > 0)) return;
   std::vector<int> lids;
   for (int lid : eyeball_thrust_lids(fap))

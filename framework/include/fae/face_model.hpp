@@ -31,6 +31,10 @@ struct RigidPart {
   std::vector<int> vertices;  // filled from parts when the model is loaded
 };
 
+// A body's radius: the median distance of its vertices (in `mesh`) from its pivot (an eyeball's
+// iris and pupil, a few, sit off its sphere); 0 when it has none.
+double body_radius(const Mesh& mesh, const RigidPart& body);
+
 struct FapSemantics {
   bool defined = false;              // false: the model says nothing about this FAP
   std::string movement;              // movement plugin id ("" = FAE's default for the FAP)

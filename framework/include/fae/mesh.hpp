@@ -3,6 +3,7 @@
 // clockwise seen from outside), optional per-vertex UV (#V x 2, wrapping around in u or not) and
 // normals (#V x 3), and named parts (each face belongs to one part; part 0 when there are none).
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,7 @@ struct Mesh {
 // A face of texture coordinates u0, u1, u2 on a texture that wraps around in u crosses the seam
 // when they span more than one half: it is drawn with its corners of u < 0.5 at u + 1.
 inline bool crosses_u_seam(double u0, double u1, double u2) {
-  const double lo = u0 < u1 ? (u0 < u2 ? u0 : u2) : (u1 < u2 ? u1 : u2);
-  const double hi = u0 > u1 ? (u0 > u2 ? u0 : u2) : (u1 > u2 ? u1 : u2);
-  return hi - lo > 0.5;
+  return std::max({u0, u1, u2}) - std::min({u0, u1, u2}) > 0.5;
 }
 
 }  // namespace fae

@@ -390,8 +390,8 @@ Expected<void> Runner::calibration_eyeballs(const ConformanceCase& c) {
   const double tol = c.number("tolerance", 1e-6);
   return each_calibration(
       c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
-        // The eyeballs: the bodies holding the pupils. Their radius: the median distance of
-        // their vertices from their pivot; their centre after: the pivot as calibrate() moved it.
+        // The eyeballs: the bodies holding the pupils; their centre after: the pivot as
+        // calibrate() moved it.
         std::vector<char> skin(static_cast<std::size_t>(model.mesh.V.rows()), 1);
         for (const RigidPart& part : model.rigid_parts)
           for (int v : part.vertices) skin[static_cast<std::size_t>(v)] = 0;
@@ -404,10 +404,7 @@ Expected<void> Runner::calibration_eyeballs(const ConformanceCase& c) {
                            [&](int v) { return v == pupils[0] || v == pupils[1]; }))
             continue;
           ++balls;
-          std::vector<double> d;
-          for (int v : ball.vertices) d.push_back((model.mesh.V.row(v).transpose() - ball.pivot).norm());
-          std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-          const double radius = d[d.size() / 2];
+          const double radius = body_radius(model.mesh, ball);
           const Eigen::Vector3d centre = r.model.rigid_parts[i].pivot;
           for (Eigen::Index v = 0; v < model.mesh.V.rows(); ++v) {
             if (!skin[static_cast<std::size_t>(v)] ||

@@ -234,15 +234,11 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
   for (const char* name : {"eye_l", "eye_r"}) {
     const RigidPart* body = s->model.rigid_part(name);
     if (!body || body->vertices.size() < 3) continue;
-    // The ball turns about its pivot; its radius is the median distance of its vertices from
-    // there (the iris and pupil, a few, sit off the sphere).
+    // The ball turns about its pivot.
     Subject::Eye eye;
     eye.vertices = body->vertices;
     eye.centre = body->pivot;
-    std::vector<double> r;
-    for (int v : eye.vertices) r.push_back((mesh.V.row(v).transpose() - eye.centre).norm());
-    std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
-    eye.radius = r[r.size() / 2];
+    eye.radius = body_radius(mesh, *body);
     for (int v : s->lid_vertices) eye.lid_distance.push_back((mesh.V.row(v).transpose() - eye.centre).norm());
     s->eyes.push_back(std::move(eye));
   }
