@@ -441,12 +441,7 @@ class FapText final : public FapSource {
   Expected<std::unique_ptr<FapReader>> open(std::unique_ptr<std::istream> in, const std::string& name,
                                             const FapReadOptions& options,
                                             Diagnostics& diagnostics) const override {
-    if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0))
-      return make_error(ErrorCode::invalid_argument,
-                        fmt::format("frame rate {} must be positive", *options.fps));
-    auto reader = std::make_unique<TextReader>(std::move(in), name, options, diagnostics);
-    if (auto r = reader->start(); !r) return r.error();
-    return std::unique_ptr<FapReader>(std::move(reader));
+    return open_reader<TextReader>(std::move(in), name, options, diagnostics);
   }
 
   Expected<std::unique_ptr<FapWriter>> create_writer(std::unique_ptr<std::ostream> out,

@@ -1,6 +1,9 @@
 #pragma once
 // Plugin kind fap_source: reads (and optionally writes) a FAP stream frame by frame.
 // A reader never holds the whole stream: next() decodes one frame.
+#include <fmt/format.h>
+
+#include <cmath>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -93,5 +96,19 @@ class FapSource : public Plugin {
     return create_writer(std::move(out), display_name, info, FapWriteOptions{});
   }
 };
+
+// A plugin's open(): checks the options every reader shares (a frame rate given must be positive
+// and finite), then makes a `Reader` (constructed from the stream, its name, the options and the
+// diagnostics) and runs its start() (the header, the first bits), which may fail.
+template <class Reader>
+Expected<std::unique_ptr<FapReader>> open_reader(std::unique_ptr<std::istream> in, const std::string& name,
+                                                 const FapReadOptions& options, Diagnostics& diagnostics) {
+  if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0))
+    return make_error(ErrorCode::invalid_argument,
+                      fmt::format("frame rate {} must be positive", *options.fps));
+  auto reader = std::make_unique<Reader>(std::move(in), name, options, diagnostics);
+  if (auto r = reader->start(); !r) return r.error();
+  return std::unique_ptr<FapReader>(std::move(reader));
+}
 
 }  // namespace fae
