@@ -48,6 +48,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
 
 set(FAE_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")

@@ -18,5 +18,6 @@ fae_add_bench(weighting_bench LIBS fae::model fae_plugin_fae_bounds fae_plugin_r
 fae_add_bench(sinks_bench LIBS fae::sinks fae::model)
 fae_add_bench(animation_bench LIBS fae::animation PLUGINS)
 fae_add_bench(calibration_bench LIBS fae::calibration PLUGINS)
+fae_add_bench(foreign_head_bench LIBS fae::calibration PLUGINS)
 fae_add_bench(fba_bench LIBS fae::stream fae_plugin_fba fae_plugin_fap_text)
 target_compile_definitions(fba_bench PRIVATE FAE_CORPUS_DIR_DEFAULT="${FAE_CORPUS_DIR}")

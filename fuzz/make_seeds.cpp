@@ -18,6 +18,7 @@
 #include "fae/mesh/mesh_io.hpp"
 #include "fae/model/head.hpp"
 #include "fae/model/model_io.hpp"
+#include "fae/model/xface_fdp.hpp"
 #include "fae/stream/fap_source.hpp"
 #include "fba_test_util.hpp"
 
@@ -190,6 +191,23 @@ int main(int argc, char** argv) {
     }
     put(out / "feature_points" / "head.yaml", by_vertex);
     put(out / "feature_points" / "turned.yaml", turned);
+  }
+  // The head's feature points as an Xface .fdp file, with a region of influence and influences.
+  {
+    XfaceFdp x;
+    x.mesh = "head.obj";
+    for (const auto& fp : feature_points()) {
+      const int v = head->vertex_of(fp.id);
+      if (v < 0) continue;
+      XfacePoint p;
+      p.id = fp.id;
+      p.vertex = v;
+      p.affects = "head.obj";
+      p.indices = {v, v + 1, v + 2};
+      p.influences = {{4, "RaisedCosInfluenceWaveY", 0.25}, {31, "RaisedCosInfluenceSph", -0.5}};
+      x.points.push_back(std::move(p));
+    }
+    put(out / "xface_fdp" / "head.fdp", format_xface_fdp(x));
   }
   return 0;
 }

@@ -6,6 +6,7 @@ fae_add_stage(calibration DEPENDS core mesh model
     src/calibration_field.cpp
     src/calibration_targets.cpp
     src/fdp.cpp
+    src/feature_point_estimation.cpp
     src/point_grid.cpp
     src/rbf_interpolation.cpp
     src/texture_calibration.cpp

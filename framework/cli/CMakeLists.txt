@@ -32,4 +32,9 @@ if(FAE_BUILD_TESTS)
   fae_add_test(fit_cli_test SOURCES tests/fit_cli_test.cpp LIBS fae::stream PLUGINS
     DEFINITIONS FAE_EXE="$<TARGET_FILE:fae>" FAE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(fit_cli_test fae)
+  # Heads like third-party ones: placeholders, far and missing feature points, other units, no
+  # eyeballs; Xface .fdp files (issue 13).
+  fae_add_test(foreign_head_test SOURCES tests/foreign_head_test.cpp LIBS fae::model
+    DEFINITIONS FAE_EXE="$<TARGET_FILE:fae>")
+  add_dependencies(foreign_head_test fae)
 endif()

@@ -16,7 +16,8 @@ fae_add_stage(model DEPENDS core mesh
     src/model_source.cpp
     src/quad_head.cpp
     src/semantics.cpp
-  PRIVATE_LIBS yaml-cpp)
+    src/xface_fdp.cpp
+  PRIVATE_LIBS yaml-cpp pugixml::pugixml)
 
 if(FAE_BUILD_TESTS)
   fae_add_test(model_test SOURCES tests/head_test.cpp tests/model_io_test.cpp LIBS fae::model)
@@ -27,3 +28,4 @@ if(FAE_BUILD_TESTS)
 endif()
 fae_add_fuzz_target(semantics SOURCES tests/fuzz_semantics.cpp LIBS fae::model)
 fae_add_fuzz_target(feature_points SOURCES tests/fuzz_feature_points.cpp LIBS fae::model)
+fae_add_fuzz_target(xface_fdp SOURCES tests/fuzz_xface_fdp.cpp LIBS fae::model)

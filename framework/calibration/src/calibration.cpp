@@ -33,26 +33,12 @@ bool on_one_plane(const Matrix& points) {
   return s[0] <= 0 || s[2] <= 1e-6 * s[0];
 }
 
-// A similarity (scale, rotation, translation) taking the rows of `from` to those of `to` in the
-// least-squares sense; a translation when there are too few points or the fit is degenerate.
-Eigen::Matrix4d similarity(const Matrix& from, const Matrix& to, double& scale) {
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  scale = 1;
-  if (from.rows() >= 3) {
-    const Eigen::Matrix4d u = Eigen::umeyama(from.transpose(), to.transpose(), true);
-    const double det = u.topLeftCorner<3, 3>().determinant();
-    if (u.allFinite() && det > 0) {
-      scale = std::cbrt(det);
-      return u;
-    }
-  }
-  t.topRightCorner<3, 1>() = (to.colwise().mean() - from.colwise().mean()).transpose();
-  return t;
-}
-
-Eigen::Vector3d apply(const Eigen::Matrix4d& t, const Eigen::Vector3d& p) {
-  return t.topLeftCorner<3, 3>() * p + t.topRightCorner<3, 1>();
-}
+// How far a body's own scale (from the points it holds) may depart from the similarity's: the
+// quad head's teeth, 1.09 and 1.15 times the built-in head's in height, scaled so, came through
+// the cheeks at the mouth corners; they are translated only, and their points reported.
+constexpr double kBodyScaleRange = 1.08;
+// And how far it may turn beyond it, in degrees.
+constexpr double kBodyTurnDegrees = 20;
 
 std::string kernel_list(const CalibrationOptions& o) {
   if (o.kernel_ids.empty())
@@ -61,6 +47,34 @@ std::string kernel_list(const CalibrationOptions& o) {
 }
 
 }  // namespace
+
+double Similarity::degrees() const {
+  return Eigen::AngleAxisd(rotation).angle() * 180.0 / 3.14159265358979323846;
+}
+
+Similarity fit_similarity(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to) {
+  Similarity out;
+  // Points on one line leave the rotation about it free: a translation then.
+  auto spread = [](const Matrix& p) {
+    const Matrix c = p.rowwise() - p.colwise().mean();
+    const Eigen::JacobiSVD<Matrix> svd(c);
+    const auto& s = svd.singularValues();
+    return s.size() >= 2 && s[0] > 0 && s[1] > 1e-9 * s[0];
+  };
+  if (from.rows() >= 3 && from.rows() == to.rows() && spread(from) && spread(to)) {
+    const Eigen::Matrix4d u = Eigen::umeyama(from.transpose(), to.transpose(), true);
+    const double det = u.topLeftCorner<3, 3>().determinant();
+    if (u.allFinite() && det > 0) {
+      out.scale = std::cbrt(det);
+      out.rotation = u.topLeftCorner<3, 3>() / out.scale;
+      out.translation = u.topRightCorner<3, 1>();
+      return out;
+    }
+  }
+  if (from.rows() > 0 && from.rows() == to.rows())
+    out.translation = (to.colwise().mean() - from.colwise().mean()).transpose();
+  return out;
+}
 
 double head_height(const Mesh& mesh) {
   if (mesh.V.rows() == 0) return 0;
@@ -89,8 +103,7 @@ Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
     x.row(i) = at->transpose();
     y.row(i) = p.position.transpose();
   }
-  double scale = 1;
-  similarity(x, y, scale);
+  const double scale = fit_similarity(x, y).scale;
   const double coincide = 1e-6 * height * scale;
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j) {
@@ -127,10 +140,9 @@ Expected<void> validate_fdp(const Fdp& fdp, const FaceModel& model) {
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0, k = 0; j < n; ++j)
         if (j != i) xo.row(k) = x.row(j), yo.row(k++) = y.row(j);
-      double s = 1;
-      const Eigen::Matrix4d ti = similarity(xo, yo, s);
-      const double r = (apply(ti, x.row(i).transpose()) - y.row(i).transpose()).norm();
-      const double limit = 0.5 * height * s;
+      const Similarity ti = fit_similarity(xo, yo);
+      const double r = (ti(x.row(i).transpose()) - y.row(i).transpose()).norm();
+      const double limit = 0.5 * height * ti.scale;
       if (r > worst_ratio * limit) worst = i, worst_ratio = r / limit, worst_r = r, worst_limit = limit;
     }
     if (worst >= 0) {
@@ -188,42 +200,82 @@ int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) 
     const bool holds_pupil = std::any_of(ball.vertices.begin(), ball.vertices.end(),
                                          [&](int v) { return v == left || v == right; });
     if (!ball.rigid || !holds_pupil) continue;
-    const double r = body_radius(mesh, ball);
+    // Its radius before and after (a ball scaled with the head, or with its eye: the clearance
+    // scales with it).
+    const double r0 = body_radius(mesh, ball);
+    const double r = body_radius(reshaped.mesh, reshaped.rigid_parts[i]);
+    if (!(r0 > 0) || !(r > 0)) continue;
+    const double k = r / r0;
     const Eigen::Vector3d centre = reshaped.rigid_parts[i].pivot;
     for (std::size_t v = 0; v < nv; ++v) {
       if (!free[v]) continue;
-      const double clearance = (mesh.V.row(Eigen::Index(v)).transpose() - ball.pivot).norm() - r;
+      const double clearance = (mesh.V.row(Eigen::Index(v)).transpose() - ball.pivot).norm() - r0;
       if (!(clearance >= 0)) continue;  // inside before
       const Eigen::Vector3d out = reshaped.mesh.V.row(Eigen::Index(v)).transpose() - centre;
-      const double need = r + std::min(clearance, kShell * r), now = out.norm();
+      const double need = r + std::min(k * clearance, kShell * r), now = out.norm();
       if (!(now < need)) continue;
       // Out along the direction it had from the centre before the warp: the lid lies over the
       // ball as it did (along the warped direction, pushed lids came out steep at the eye's
       // corners, and the eyeball thrust folded them sooner).
       const Eigen::Vector3d before = mesh.V.row(Eigen::Index(v)).transpose() - ball.pivot;
-      reshaped.mesh.V.row(Eigen::Index(v)) = (centre + before * (need / (r + clearance))).transpose();
+      reshaped.mesh.V.row(Eigen::Index(v)) = (centre + before * (need / (r0 + clearance))).transpose();
       moved[v] = 1;
     }
   }
   return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
 
-Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const CalibrationOptions& options) {
+FaceModel transformed(const FaceModel& model, double scale, const Eigen::Matrix3d& rotation,
+                      const Eigen::Vector3d& translation) {
+  FaceModel out = model;
+  const Eigen::Matrix3d a = scale * rotation;
+  auto map = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return a * p + translation; };
+  out.mesh.V = (model.mesh.V * a.transpose()).rowwise() + translation.transpose();
+  if (model.mesh.N.rows() == model.mesh.V.rows()) out.mesh.N = model.mesh.N * rotation.transpose();
+  for (RigidPart& part : out.rigid_parts) part.pivot = map(part.pivot);
+  for (FapSemantics& s : out.fap) {
+    auto px = s.params.find("pivot_x"), py = s.params.find("pivot_y"), pz = s.params.find("pivot_z");
+    if (px != s.params.end() && py != s.params.end() && pz != s.params.end()) {
+      const Eigen::Vector3d p = map({px->second, py->second, pz->second});
+      px->second = p.x();
+      py->second = p.y();
+      pz->second = p.z();
+    }
+    for (const char* length : {"radius", "pupil_radius"})
+      if (auto it = s.params.find(length); it != s.params.end()) it->second *= scale;
+  }
+  return out;
+}
+
+Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const CalibrationOptions& options) {
   if (options.kernels.empty() || !options.kernels.front())
     return make_error(ErrorCode::invalid_argument, "calibrate: no RBF kernel given");
-  if (auto v = validate_fdp(fdp, model); !v) return v.error();
+  if (auto v = validate_fdp(fdp, given); !v) return v.error();
   const std::string src = fdp.source.empty() ? std::string("FDP") : fdp.source;
   Calibration out;
   CalibrationReport& report = out.report;
-  const double height = head_height(model.mesh);
-  report.head_height = height;
   const auto n = static_cast<Eigen::Index>(fdp.points.size());
   report.points = static_cast<int>(n);
-  Matrix x(n, 3), d(n, 3);
+  Matrix x(n, 3), y(n, 3), d(n, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     const FdpPoint& p = fdp.points[static_cast<std::size_t>(i)];
-    x.row(i) = model.feature_point(p.id)->transpose();
-    d.row(i) = p.position.transpose() - x.row(i);
+    x.row(i) = given.feature_point(p.id)->transpose();
+    y.row(i) = p.position.transpose();
+  }
+  // The similarity first, on the whole model: the field then only reshapes.
+  {
+    const Similarity t = fit_similarity(x, y);
+    report.scale = t.scale;
+    report.rotation = t.rotation;
+    report.translation = t.translation;
+    report.rotation_degrees = t.degrees();
+  }
+  const FaceModel model = transformed(given, report.scale, report.rotation, report.translation);
+  const double height = head_height(model.mesh);
+  report.head_height = height;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x.row(i) = model.feature_point(fdp.points[static_cast<std::size_t>(i)].id)->transpose();
+    d.row(i) = y.row(i) - x.row(i);
   }
 
   // Scale-free kernels (r, r^2 log r, r^3): every level spans the same space as one level through
@@ -253,6 +305,11 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   if (!field) return field.error().with_context(context);
   report.levels = field->levels();
   report.notes = early_notes;
+  if (report.rotation_degrees > 1)
+    report.notes.push_back(fmt::format(
+        "the FDP is turned by {:.3g} degrees from the model: the calibrated model is in the FDP's frame, "
+        "whose axes the FAPs then move along (y up, z toward the viewer)",
+        report.rotation_degrees));
   report.notes.insert(report.notes.end(), field->notes.begin(), field->notes.end());
 
   // Every vertex, then the pivots.
@@ -263,7 +320,7 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   FaceModel& m = out.model;
   m.mesh.V += *moved;
   m.mesh.N.resize(0, 3);  // stale; the renderer and the sinks compute normals
-  if (!fdp.name.empty()) m.name = model.name + "-" + fdp.name;
+  if (!fdp.name.empty()) m.name = given.name + "-" + fdp.name;
 
   auto displacement_at = [&](const Eigen::Vector3d& p) -> Expected<Eigen::Vector3d> {
     Matrix q(1, 3);
@@ -290,9 +347,13 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
         to.emplace_back(fdp.points[static_cast<std::size_t>(i)].position);
       }
     }
-    // One translation: the displacement of the point it holds, the mean of those of several
-    // (which cannot all be met when they differ), or the field's at its pivot.
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    // One translation: the displacement of the point it holds, or the field's at its pivot. A
+    // part holding several is also scaled about their centroid by the ratio of their spreads (the
+    // teeth of a face whose teeth are not in the proportion of the whole), within kBodyScaleRange
+    // of the similarity's; their displacements may still differ beyond that (a tongue of another
+    // shape): they cannot all be met.
+    Eigen::Vector3d t = Eigen::Vector3d::Zero(), centre = part.pivot;
+    Eigen::Matrix3d own = Eigen::Matrix3d::Identity();  // scale and turn about `centre`
     std::string how;
     if (anchors.empty()) {
       auto dp = displacement_at(part.pivot);
@@ -300,25 +361,66 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
       t = *dp;
       how = "translated by the displacement at its pivot";
     } else {
-      for (std::size_t i = 0; i < anchors.size(); ++i) t += to[i] - from[i];
-      t /= double(anchors.size());
+      Eigen::Vector3d cf = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
+      for (std::size_t i = 0; i < anchors.size(); ++i) cf += from[i], ct += to[i];
+      cf /= double(anchors.size());
+      ct /= double(anchors.size());
+      centre = cf;
+      t = ct - cf;
+      if (anchors.size() >= 2) {
+        // Its own similarity: Umeyama's for three points or more off one line; for two, the
+        // scale of their distance and the least turn taking one direction onto the other.
+        Similarity fit;
+        if (anchors.size() >= 3) {
+          Matrix a(static_cast<Eigen::Index>(anchors.size()), 3), b(a.rows(), 3);
+          for (std::size_t i = 0; i < anchors.size(); ++i)
+            a.row(Eigen::Index(i)) = (from[i] - cf).transpose(),
+            b.row(Eigen::Index(i)) = (to[i] - ct).transpose();
+          fit = fit_similarity(a, b);
+        }
+        if (fit.scale == 1 && fit.rotation.isIdentity()) {
+          const Eigen::Vector3d u = from[1] - from[0], w = to[1] - to[0];
+          if (u.norm() > 0 && w.norm() > 0) {
+            fit.scale = w.norm() / u.norm();
+            fit.rotation = Eigen::Quaterniond::FromTwoVectors(u, w).toRotationMatrix();
+          }
+        }
+        const bool plausible = fit.scale >= 1 / kBodyScaleRange && fit.scale <= kBodyScaleRange &&
+                               fit.degrees() <= kBodyTurnDegrees;
+        if (plausible)
+          own = fit.scale * fit.rotation;
+        else
+          report.notes.push_back(
+              fmt::format("rigid part {}: the points it holds ({}) would scale it by {:.3g} and turn it by "
+                          "{:.3g} degrees "
+                          "beyond the similarity (more than {} or {} degrees): it is translated only",
+                          part.name, fmt::join(anchors, ", "), fit.scale, fit.degrees(), kBodyScaleRange,
+                          kBodyTurnDegrees));
+      }
       double spread = 0;
       for (std::size_t i = 0; i < anchors.size(); ++i)
-        spread = std::max(spread, (to[i] - from[i] - t).norm());
+        spread = std::max(spread, (to[i] - (ct + own * (from[i] - cf))).norm());
       how = anchors.size() == 1
                 ? "translated by the displacement of " + anchors[0]
-                : fmt::format("translated by the mean displacement of {}", fmt::join(anchors, ", "));
+                : fmt::format(
+                      "scaled by {:.4g}, turned by {:.3g} degrees and translated onto the centroid of {}",
+                      std::cbrt(own.determinant()),
+                      Eigen::AngleAxisd(own / std::cbrt(own.determinant())).angle() * 180 /
+                          3.14159265358979323846,
+                      fmt::join(anchors, ", "));
       if (spread > options.tolerance * height) {
         for (const auto& id : anchors) rigid_inexact.push_back(id);
         report.notes.push_back(
             fmt::format("rigid part {} holds feature points {} whose displacements differ (by up "
-                        "to {:.3g} from their mean): it is moved by their mean and stays rigid, "
+                        "to {:.3g} beyond one similarity): it stays rigid, "
                         "so they land within that distance of their targets, not exactly",
                         part.name, fmt::join(anchors, ", "), spread));
       }
     }
-    for (int v : part.vertices) m.mesh.V.row(v) = model.mesh.V.row(v) + t.transpose();
-    part.pivot += t;
+    auto place = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return centre + t + own * (p - centre); };
+    for (int v : part.vertices) m.mesh.V.row(v) = place(model.mesh.V.row(v).transpose()).transpose();
+    part.pivot = place(part.pivot);
+    report.body_maps.push_back(own * report.scale * report.rotation);
     report.rigid.push_back(fmt::format("{}: {}, {} vertices", part.name, how, part.vertices.size()));
   }
   // Pivots kept in FAP parameters (the jaw's).
@@ -338,7 +440,16 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
   if (report.cleared > 0)
     report.notes.push_back(
         fmt::format("{} skin vertices the warp took into an eyeball went back out over it", report.cleared));
-  const Untangled untangled = untangle(model, fdp, m.mesh);
+  Untangled untangled = untangle(model, fdp, m.mesh);
+  // The untangling may take a lid back into an eyeball: cleared again, then untangled again.
+  for (int again = 0; again < 3 && untangled.moved > 0; ++again) {
+    const int cleared = clear_eyeballs(model, fdp, m);
+    if (cleared == 0) break;
+    report.cleared += cleared;
+    const Untangled more = untangle(model, fdp, m.mesh);
+    untangled.moved += more.moved;
+    untangled.turned = more.turned;
+  }
   report.untangled = untangled.moved;
   report.inverted_faces = untangled.turned;
   if (report.untangled > 0)
@@ -364,7 +475,7 @@ Expected<Calibration> calibrate(const FaceModel& model, const Fdp& fdp, const Ca
               where(fdp, p), p.id.str(), miss, options.tolerance,
               report.notes.empty() ? std::string() : fmt::format("; {}", fmt::join(report.notes, "; "))));
   }
-  if (auto f = model.fapu()) report.fapu_before = *f;
+  if (auto f = given.fapu()) report.fapu_before = *f;
   auto fapu = m.fapu();
   if (!fapu) return fapu.error().with_context(context + ": the reshaped model's FAPU");
   report.fapu_after = *fapu;

@@ -226,4 +226,33 @@ Fdp extract_fdp(const FaceModel& model) {
   return fdp;
 }
 
+Expected<Fdp> fdp_from_xface(const XfaceFdp& xface, const Mesh& mesh, std::vector<std::string>* left_out) {
+  Fdp fdp;
+  fdp.source = xface.source;
+  fdp.directory = xface.directory;
+  for (const XfacePoint& p : xface.points)
+    if (p.vertex >= mesh.V.rows())
+      return make_error(ErrorCode::parse,
+                        fmt::format("{}:{}: feature point {}: index {} is past the mesh (it has {} vertices; "
+                                    "indices are 0-based)",
+                                    xface.source, p.line, p.id.str(), p.vertex, mesh.V.rows()));
+  for (const XfacePoint& p : xface.points) {
+    std::vector<std::string> sharing;
+    for (const XfacePoint& q : xface.points)
+      if (&q != &p && q.vertex == p.vertex) sharing.push_back(q.id.str());
+    if (!sharing.empty()) {
+      if (left_out)
+        left_out->push_back(
+            fmt::format("{}:{}: feature point {} left out: on vertex {} with {} (a placeholder)",
+                        xface.source, p.line, p.id.str(), p.vertex, fmt::join(sharing, ", ")));
+      continue;
+    }
+    fdp.points.push_back({p.id, mesh.V.row(p.vertex).transpose(), p.line});
+  }
+  if (fdp.points.empty())
+    return make_error(ErrorCode::parse,
+                      fmt::format("{}: no feature point of its own vertex to calibrate to", xface.source));
+  return fdp;
+}
+
 }  // namespace fae

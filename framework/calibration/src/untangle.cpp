@@ -14,6 +14,8 @@ namespace {
 constexpr int kRounds = 12;         // rounds of nearest positions, then mean displacement
 constexpr int kPasses = 10;         // passes of nearest positions a round
 constexpr int kSweeps = 10;         // sweeps of mean displacement a round
+constexpr int kFlatRounds = 6;      // rounds after kRounds that also flatten
+constexpr double kFlatten = 0.7;    // of the Laplacian coordinate kept, a flattening round
 constexpr int kProjections = 100;   // Dykstra iterations per vertex
 constexpr double kLeastArea = 0.1;  // of a face's area before, scaled
 constexpr double kLongest = 2;      // of an edge's length before, scaled
@@ -196,7 +198,7 @@ int untangle_faces(const Mesh& mesh, MatrixX3d& after, std::span<const char> hel
   // around its vertex); the mean displacement may, so the best state after them is kept.
   MatrixX3d d, best;
   int fewest = std::numeric_limits<int>::max();
-  for (int round = 0; round < kRounds; ++round) {
+  for (int round = 0; round < kRounds + kFlatRounds; ++round) {
     const int left = untangler.nearest_positions(moved);
     if (left == 0) return 0;
     if (left < fewest) fewest = left, best = after;
@@ -219,13 +221,17 @@ int untangle_faces(const Mesh& mesh, MatrixX3d& after, std::span<const char> hel
           in_set[static_cast<std::size_t>(w)] = 1;
           set.push_back(w);
         }
+    // The mean displacement keeps each vertex's offset from its neighbours' centroid as it was
+    // (its Laplacian coordinate); rounds past kRounds keep only a part of it, flattening what
+    // stays turned over (the offset shrinks by kFlatten a round).
+    const double keep = round < kRounds ? 1.0 : std::pow(kFlatten, round - kRounds + 1);
     d = after - before;
     for (int sweep = 0; sweep < kSweeps; ++sweep)
       for (int v : set) {
-        Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+        Eigen::RowVector3d sum = Eigen::RowVector3d::Zero(), centre = Eigen::RowVector3d::Zero();
         int count = 0;
-        for (int w : adjacency.of(v)) sum += d.row(w), ++count;
-        if (count) d.row(v) = sum / count;
+        for (int w : adjacency.of(v)) sum += d.row(w), centre += before.row(w), ++count;
+        if (count) d.row(v) = sum / count + (1 - keep) * (centre / count - before.row(v));
       }
     for (int v : set) {
       after.row(v) = before.row(v) + d.row(v);

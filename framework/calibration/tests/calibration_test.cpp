@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -345,29 +346,97 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
     auto r = calibrate(head(), target(name), options());
     ASSERT_TRUE(r) << r.error().message;
     const double h = head_height(head().mesh);
+    // Each body: the report's similarity and its own scale, then one translation of its own.
+    EXPECT_GT(r->report.scale, 0.5);
+    EXPECT_LT(r->report.scale, 2.0);
+    ASSERT_EQ(r->report.body_maps.size(), head().rigid_parts.size());
     for (std::size_t i = 0; i < head().rigid_parts.size(); ++i) {
       const RigidPart& before = head().rigid_parts[i];
       const RigidPart& after = r->model.rigid_parts[i];
+      const Eigen::Matrix3d& sr = r->report.body_maps[i];
+      // A similarity: a scale times a rotation.
+      const double sc = std::cbrt(sr.determinant());
+      EXPECT_LE((sr.transpose() * sr - sc * sc * Eigen::Matrix3d::Identity()).norm(), 1e-9) << name;
+      auto placed = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return sr * p; };
       const int a = before.vertices.front();
-      const Eigen::Vector3d t = (r->model.mesh.V.row(a) - head().mesh.V.row(a)).transpose();
+      const Eigen::Vector3d t = r->model.mesh.V.row(a).transpose() - placed(head().mesh.V.row(a).transpose());
       for (int v : before.vertices)
-        EXPECT_LE((r->model.mesh.V.row(v) - head().mesh.V.row(v) - t.transpose()).norm(), 1e-9 * h)
+        EXPECT_LE((r->model.mesh.V.row(v).transpose() - placed(head().mesh.V.row(v).transpose()) - t).norm(),
+                  1e-9 * h)
             << name << " " << before.name;
-      EXPECT_LE((after.pivot - before.pivot - t).norm(), 1e-9 * h) << name << " " << before.name;
+      EXPECT_LE((after.pivot - placed(before.pivot) - t).norm(), 1e-9 * h) << name << " " << before.name;
     }
-    // The eyes hold one point each: exact. The quad head's teeth are taller than the built-in
-    // head's, its tongue of another shape: 9.8 and 9.10 (9.9, 9.11), and 6.1 .. 6.4, cannot all land on
-    // rigid bodies, and are reported.
+    // The eyes hold one point each: exact. The bodies of the other built-in targets take the
+    // scale and turn of their points (within 8% of the similarity's) and land exactly. The quad
+    // head's teeth are taller than the built-in head's by more than that (scaled so, they came
+    // through the cheeks), its tongue of another shape: 9.8 and 9.10 (9.9, 9.11), and 6.1 .. 6.4,
+    // cannot all land on rigid bodies, and are reported.
     EXPECT_LE(r->report.max_miss, 1e-6);
     if (std::string(name) == "quad") {
       EXPECT_EQ(r->report.inexact.size(), 8u);
       EXPECT_GT(r->report.rigid_max_miss, 1e-6);
-      bool noted = false;
-      for (const auto& n : r->report.notes)
+      bool noted = false, translated = false;
+      for (const auto& n : r->report.notes) {
         noted |= has(n, "rigid part teeth_upper holds feature points 9.8, 9.10");
+        translated |=
+            has(n, "rigid part teeth_upper: the points it holds (9.8, 9.10) would scale it by 1.09");
+      }
       EXPECT_TRUE(noted);
+      EXPECT_TRUE(translated);
     } else {
       EXPECT_TRUE(r->report.inexact.empty()) << name;
+    }
+  }
+}
+
+// An FDP in other units, placement and orientation (a person's feature points measured by 0.01 or
+// 40 times the model's size, moved, turned by 15 degrees) gives the shape it gives at scale 1, up
+// to that similarity, bodies included: the similarity is found first and applied to the whole
+// model, the field only reshapes.
+TEST(Calibration, AnyScalePlacementAndOrientationGiveTheSameShapeUpToTheSimilarity) {
+  const Fdp& base = target("broad");
+  auto at_one = calibrate(head(), base, options());
+  ASSERT_TRUE(at_one) << at_one.error().message;
+  EXPECT_NEAR(at_one->report.rotation_degrees, 0, 2);
+  const double h = head_height(at_one->model.mesh);
+  struct Case {
+    double scale;
+    double degrees;
+    Eigen::Vector3d axis, shift;
+  };
+  for (const Case& c : {Case{0.01, 0, Eigen::Vector3d::UnitY(), {0.2, -0.1, 0.05}},
+                        Case{40, 0, Eigen::Vector3d::UnitY(), {-300, 1200, 40}},
+                        Case{1, 15, Eigen::Vector3d::UnitY(), {0, 0, 0}},
+                        Case{0.01, 15, Eigen::Vector3d(0.3, 1, 0.2).normalized(), {1, 2, 3}},
+                        Case{40, 15, Eigen::Vector3d(1, 0, 0), {5, 5, 5}}}) {
+    const Eigen::Matrix3d rot =
+        Eigen::AngleAxisd(c.degrees * 3.14159265358979323846 / 180, c.axis).toRotationMatrix();
+    auto map = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return c.scale * rot * p + c.shift; };
+    Fdp fdp = base;
+    for (auto& p : fdp.points) p.position = map(p.position);
+    auto r = calibrate(head(), fdp, options());
+    ASSERT_TRUE(r) << r.error().message;
+    const std::string what = fmt::format("scale {} turned {} degrees", c.scale, c.degrees);
+    EXPECT_LE(r->report.max_miss, 1e-6) << what;
+    EXPECT_NEAR(r->report.scale, c.scale * at_one->report.scale, 1e-3 * c.scale) << what;
+    EXPECT_NEAR(r->report.rotation_degrees, c.degrees, 2) << what;
+    // Every vertex, the bodies' too, where the scale-1 calibration puts it, mapped.
+    double worst = 0;
+    for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v)
+      worst = std::max(
+          worst, (r->model.mesh.V.row(v).transpose() - map(at_one->model.mesh.V.row(v).transpose())).norm() /
+                     (c.scale * h));
+    EXPECT_LE(worst, 1e-3) << what;
+    for (std::size_t i = 0; i < head().rigid_parts.size(); ++i) {
+      const RigidPart& body = r->model.rigid_parts[i];
+      EXPECT_NEAR(body_radius(r->model.mesh, body),
+                  c.scale * body_radius(at_one->model.mesh, at_one->model.rigid_parts[i]), 1e-3 * c.scale * h)
+          << what << " " << body.name;
+      EXPECT_LE((body.pivot - map(at_one->model.rigid_parts[i].pivot)).norm(), 1e-3 * c.scale * h) << what;
+    }
+    // FAPU scale with the head (measured along the frame's axes: unturned only).
+    if (c.degrees == 0) {
+      EXPECT_NEAR(r->report.fapu_after.mw0 / at_one->report.fapu_after.mw0, c.scale, 1e-3 * c.scale) << what;
     }
   }
 }

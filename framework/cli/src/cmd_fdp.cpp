@@ -1,6 +1,7 @@
 // fae fdp extract / fae fdp targets / fae calibrate: facial definition parameters and the
 // calibration block (docs/calibration.md).
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "fae/calibration/calibration.hpp"
 #include "fae/calibration/calibration_targets.hpp"
 #include "fae/calibration/rbf_interpolation.hpp"
+#include "fae/mesh/mesh_io.hpp"
 #include "fae/model/model_io.hpp"
 #include "fae/model/model_source.hpp"
 #include "fae/render/image.hpp"
@@ -58,18 +60,40 @@ Expected<std::filesystem::path> create_parent(const std::filesystem::path& file)
 
 }  // namespace
 
-Expected<Fdp> load_fdp_source(const std::string& spec) {
+Expected<Fdp> load_fdp_source(const std::string& spec, const std::string& xface_mesh,
+                              const HostOptions* host) {
   if (spec.rfind(kTargetPrefix, 0) == 0) {
     auto t = builtin_calibration_target(spec.substr(std::string_view(kTargetPrefix).size()));
     if (!t) return t.error();
     return std::move(t->fdp);
+  }
+  if (is_xface_fdp(spec)) {
+    auto x = read_xface_fdp(spec);
+    if (!x) return x.error();
+    const std::filesystem::path mesh_file = !xface_mesh.empty() ? std::filesystem::path(xface_mesh)
+                                            : x->mesh.empty()   ? std::filesystem::path()
+                                                                : x->directory / x->mesh;
+    if (mesh_file.empty())
+      return make_error(
+          ErrorCode::invalid_argument,
+          fmt::format("{}: names no head mesh (no Rest entity's <mesh file>): give it with --fdp-mesh",
+                      spec));
+    Diagnostics diag;
+    auto mesh = read_mesh(mesh_file, diag);
+    if (host) print_warnings(diag, *host);
+    if (!mesh) return mesh.error().with_context(spec + ": its head mesh");
+    std::vector<std::string> left_out;
+    auto fdp = fdp_from_xface(*x, *mesh, &left_out);
+    if (host && !host->quiet)
+      for (const auto& line : left_out) fmt::print(stderr, "fae: warning: {}\n", line);
+    return fdp;
   }
   return read_fdp(spec);
 }
 
 Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
                                       const HostOptions& host, const CalibrateSettings& settings) {
-  auto fdp = load_fdp_source(fdp_spec);
+  auto fdp = load_fdp_source(fdp_spec, settings.fdp_mesh, &host);
   if (!fdp) return fdp.error();
   return calibrate_model(model, *fdp, host, settings);
 }
@@ -79,6 +103,31 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, co
   Registry registry;
   for (const auto& e : setup_registry(registry, host))
     if (!host.quiet) fmt::print(stderr, "fae: warning: {}\n", e.message);
+  auto options = calibration_options(registry, settings);
+  if (!options) return options.error();
+  // Points the model has no vertex for (a head without eyeballs sent the pupils) are left out,
+  // loudly.
+  Fdp usable = fdp;
+  std::vector<std::string> left_out;
+  std::erase_if(usable.points, [&](const FdpPoint& p) {
+    const bool out = model.vertex_of(p.id) < 0;
+    if (out) left_out.push_back(p.id.str());
+    return out;
+  });
+  std::erase_if(usable.texture_coordinates,
+                [&](const FdpTexturePoint& p) { return model.vertex_of(p.id) < 0; });
+  if (!left_out.empty() && !host.quiet)
+    fmt::print(stderr, "fae: warning: {}: {} feature point{} the model {} has no vertex for, left out: {}\n",
+               fdp.source, left_out.size(), left_out.size() == 1 ? "" : "s", model.name,
+               fmt::join(left_out, ", "));
+  if (usable.points.empty() && !fdp.points.empty())
+    return make_error(ErrorCode::not_found,
+                      fmt::format("{}: the model {} has none of its feature points", fdp.source, model.name));
+  return calibrate(model, usable, *options);
+}
+
+Expected<CalibrationOptions> calibration_options(const Registry& registry,
+                                                 const CalibrateSettings& settings) {
   CalibrationOptions options;
   std::vector<std::string> ids = settings.kernels;
   if (ids.empty()) ids.assign(std::begin(kDefaultCalibrationKernels), std::end(kDefaultCalibrationKernels));
@@ -89,13 +138,21 @@ Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, co
   options.support_factor = settings.support_factor;
   options.global_scale = settings.global_scale;
   options.coarsest_size = settings.coarsest_size;
-  return calibrate(model, fdp, options);
+  return options;
 }
 
 std::string describe(const CalibrationReport& r) {
   std::string out = fmt::format(
       "calibrated to {} feature points: {} level{}, largest miss {:.3g} head heights, {} faces turned over\n",
       r.points, r.levels, r.levels == 1 ? "" : "s", r.max_miss, r.inverted_faces);
+  {
+    const Eigen::AngleAxisd turn(r.rotation);
+    out += fmt::format(
+        "similarity: scale {:.6g}, rotation {:.4g} degrees about ({:.3f}, {:.3f}, {:.3f}), translation "
+        "({:.6g}, {:.6g}, {:.6g})\n",
+        r.scale, r.rotation_degrees, turn.axis().x(), turn.axis().y(), turn.axis().z(), r.translation.x(),
+        r.translation.y(), r.translation.z());
+  }
   out += fmt::format("FAPU before: ES0 {:.4g}, ENS0 {:.4g}, MNS0 {:.4g}, MW0 {:.4g}, IRISD0 {:.4g}\n",
                      r.fapu_before.es0, r.fapu_before.ens0, r.fapu_before.mns0, r.fapu_before.mw0,
                      r.fapu_before.irisd0);
@@ -166,7 +223,7 @@ int run_fdp_targets(const HostOptions&) {
 int run_calibrate(const HostOptions& host, const CalibrateOptions& options) {
   auto model = load_model_spec(options.model, host);
   if (!model) return fail(model.error());
-  auto fdp = load_fdp_source(options.fdp);
+  auto fdp = load_fdp_source(options.fdp, options.settings.fdp_mesh, &host);
   if (!fdp) {
     print_error(fdp.error());
     return exit_code(fdp.error());

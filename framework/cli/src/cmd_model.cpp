@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "fae/calibration/feature_point_estimation.hpp"
 #include "fae/mesh/mesh_io.hpp"
 #include "fae/model/head.hpp"
 #include "fae/model/model_check.hpp"
@@ -10,6 +11,9 @@
 #include "fae/model/semantics.hpp"
 
 namespace fae::cli {
+
+// The built-in head's resolution when it is the reference of feature-point estimation.
+constexpr int kEstimationReferenceVertices = 2000;
 
 Expected<FaceModel> load_model_spec(const std::string& spec, const HostOptions& host) {
   Diagnostics diag;
@@ -68,6 +72,46 @@ int run_model_check(const HostOptions& host, const ModelCheckOptions& options) {
   return report.ok() ? kOk : kBadInput;
 }
 
+namespace {
+
+// Sets aside the far feature points and estimates the missing ones from the built-in head; prints
+// what it did.
+Expected<void> settle_feature_points(FaceModel& model, const FeaturePointReading& reading,
+                                     const HostOptions& host, const SemanticsOptions& options) {
+  Registry registry;
+  for (const auto& e : setup_registry(registry, host))
+    if (!host.quiet) fmt::print(stderr, "fae: warning: {}\n", e.message);
+  auto co = calibration_options(registry, CalibrateSettings{});
+  if (!co) return co.error();
+  HeadOptions ho;
+  ho.vertices = kEstimationReferenceVertices;
+  auto reference = build_head(ho);
+  if (!reference) return reference.error().with_context("the reference head of the estimation");
+  EstimationOptions eo;
+  eo.calibration = std::move(*co);
+  eo.set_aside_outliers = !options.strict;
+  eo.estimate = options.estimate;
+  auto est = estimate_feature_points(model, *reference, eo, options.feature_points);
+  if (!est) return est.error();
+  if (host.quiet) return {};
+  fmt::print("feature points given: {} ({} kept)\n", reading.given.size(), est->kept);
+  for (const auto& s : reading.set_aside)
+    fmt::print("set aside {} ({}:{}): {}\n", s.id.str(), options.feature_points, s.line, s.reason);
+  for (const auto& s : est->set_aside)
+    fmt::print("set aside {} (vertex {}): {}\n", s.id.str(), s.vertex, s.reason);
+  if (!est->estimated.empty())
+    fmt::print(
+        "estimated from the built-in head (similarity scale {:.4g}, turned {:.3g} degrees; typical "
+        "residual {:.3g}):\n",
+        est->scale, est->rotation_degrees, est->typical_residual);
+  for (const auto& e : est->estimated)
+    fmt::print("estimated {} at vertex {} (uncertainty {:.3g})\n", e.id.str(), e.vertex, e.uncertainty);
+  for (const auto& line : est->not_estimated) fmt::print("not estimated {}\n", line);
+  return {};
+}
+
+}  // namespace
+
 int run_semantics(const HostOptions& host, const SemanticsOptions& options) {
   Diagnostics diag;
   FaceModel model;
@@ -81,8 +125,13 @@ int run_semantics(const HostOptions& host, const SemanticsOptions& options) {
     model.mesh = std::move(*mesh);
     model.mesh_file = std::filesystem::absolute(options.mesh);
     model.name = std::filesystem::path(options.mesh).stem().string();
-    if (auto r = read_feature_points(model, options.feature_points, diag); !r) {
-      print_warnings(diag, host);
+    auto reading = read_feature_points(model, options.feature_points, diag, options.strict);
+    print_warnings(diag, host);
+    if (!reading) {
+      print_error(reading.error());
+      return exit_code(reading.error());
+    }
+    if (auto r = settle_feature_points(model, *reading, host, options); !r) {
       print_error(r.error());
       return exit_code(r.error());
     }
@@ -97,8 +146,8 @@ int run_semantics(const HostOptions& host, const SemanticsOptions& options) {
     model = std::move(*m);
     model.mesh_file =
         std::filesystem::absolute(std::filesystem::path(options.model).parent_path() / model.mesh_file);
+    print_warnings(diag, host);
   }
-  print_warnings(diag, host);
   auto report = derive_semantics(model);
   if (!report) {
     print_error(report.error());
@@ -106,6 +155,7 @@ int run_semantics(const HostOptions& host, const SemanticsOptions& options) {
   }
   if (!host.quiet) {
     for (const auto& line : report->derived) fmt::print("derived  {}\n", line);
+    for (const auto& line : report->not_applicable_why) fmt::print("not applicable {}\n", line);
     for (const auto& line : report->kept) fmt::print("kept     {}\n", line);
   }
   // The semantics name the mesh relative to where they are written.

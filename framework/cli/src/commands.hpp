@@ -82,6 +82,8 @@ struct SemanticsOptions {
   std::string feature_points;  // ... given in this file
   std::string model;           // or a semantics file to complete
   std::string output;
+  bool strict = false;   // placeholders and far points are errors, not set aside
+  bool estimate = true;  // estimate the missing feature points
 };
 int run_semantics(const HostOptions& host, const SemanticsOptions& options);
 
@@ -126,6 +128,7 @@ struct CalibrateSettings {
   double support_factor = 4;   // rho_0 in fill distances of level 0
   double global_scale = 0.25;  // a global kernel's shape scale, in supports
   int coarsest_size = 8;
+  std::string fdp_mesh;  // an Xface .fdp's head mesh, when not the one the file names
 };
 struct CalibrateOptions {
   std::string model = "builtin";
@@ -139,11 +142,16 @@ int run_calibrate(const HostOptions& host, const CalibrateOptions& options);
 // printed.
 Expected<FaceModel> load_model_spec(const std::string& spec, const HostOptions& host);
 // An FDP file, or "target:NAME" (a built-in calibration target, fae/calibration/calibration_targets.hpp).
-Expected<Fdp> load_fdp_source(const std::string& spec);
+// An Xface .fdp file (with the head mesh it names, or `xface_mesh`) gives the positions of its
+// points' vertices; placeholders are left out with a warning.
+Expected<Fdp> load_fdp_source(const std::string& spec, const std::string& xface_mesh = {},
+                              const HostOptions* host = nullptr);
 Expected<Calibration> calibrate_model(const FaceModel& model, const std::string& fdp_spec,
                                       const HostOptions& host, const CalibrateSettings& settings = {});
 Expected<Calibration> calibrate_model(const FaceModel& model, const Fdp& fdp, const HostOptions& host,
                                       const CalibrateSettings& settings = {});
 std::string describe(const CalibrationReport& report);
+// The calibration options of the settings, kernels created from `registry` (which must outlive them).
+Expected<CalibrationOptions> calibration_options(const Registry& registry, const CalibrateSettings& settings);
 
 }  // namespace fae::cli

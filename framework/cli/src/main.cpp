@@ -114,7 +114,10 @@ int main(int argc, char** argv) {
   auto* ca = app.add_subcommand("calibrate", "Reshape a face model so its feature points land on an FDP's");
   ca->add_option("--model", cal.model, "Semantics file, or builtin[:VERTICES[:SHAPE]], or quad")
       ->capture_default_str();
-  ca->add_option("--fdp", cal.fdp, "FDP file (docs/calibration.md), or target:NAME")->required();
+  ca->add_option("--fdp", cal.fdp, "FDP file (.yaml, docs/calibration.md; or an Xface .fdp), or target:NAME")
+      ->required();
+  ca->add_option("--fdp-mesh", cal.settings.fdp_mesh,
+                 "The head mesh an Xface .fdp indexes (default: the one the file names)");
   ca->add_option("-o,--output", cal.output_dir, "Output directory (model.yaml, head.obj, texture)")
       ->required();
   ca->add_option("--kernel", cal.settings.kernels,
@@ -189,6 +192,10 @@ int main(int argc, char** argv) {
                  "YAML file: feature point -> vertex index or [x, y, z]");
   se->add_option("--complete", sem.model, "Instead: a semantics file whose undefined parts to derive");
   se->add_option("-o,--output", sem.output, "Semantics file to write")->required();
+  se->add_flag("--strict", sem.strict,
+               "Refuse placeholders (points sharing a vertex) and points far from where the others put them, "
+               "instead of setting them aside");
+  se->add_flag("!--no-estimate", sem.estimate, "Leave missing feature points missing (do not estimate them)");
 
   RenderCommandOptions rend;
   auto* re = app.add_subcommand("render", "Draw a face model to a PNG picture (headless)");

@@ -56,7 +56,9 @@ Distortion distortion(const Mesh& before, const Mesh& after) {
 }
 
 // Faces turned over: normal after against normal before.
-int inverted(const FaceModel& before, const Mesh& after) {
+// Faces turned over by the calibration: each face's normal before, turned as the similarity turned
+// the whole model, against its normal after.
+int inverted(const FaceModel& before, const Mesh& after, const Eigen::Matrix3d& rotation) {
   int turned = 0;
   const Mesh& m = before.mesh;
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
@@ -64,7 +66,7 @@ int inverted(const FaceModel& before, const Mesh& after) {
       const Eigen::Vector3d a = v.row(m.F(f, 0)), b = v.row(m.F(f, 1)), c = v.row(m.F(f, 2));
       return Eigen::Vector3d((b - a).cross(c - a));
     };
-    turned += normal(m.V).dot(normal(after.V)) < 0;
+    turned += (rotation * normal(m.V)).dot(normal(after.V)) < 0;
   }
   return turned;
 }
@@ -284,7 +286,7 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
 Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
   return each_calibration(
       c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
-        const int turned = inverted(model, r.model.mesh);
+        const int turned = inverted(model, r.model.mesh, r.report.rotation);
         line(c, subject, turned == 0,
              fmt::format("{} faces turned over of {} (expected none); {} vertices moved to turn faces back",
                          turned, model.mesh.F.rows(), r.report.untangled));
@@ -324,7 +326,7 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
           continue;
         }
         const Distortion d = distortion(model.mesh, r->model.mesh);
-        const int turned = inverted(model, r->model.mesh);
+        const int turned = inverted(model, r->model.mesh, r->report.rotation);
         line(c, subject, r->report.max_miss <= 1e-6,
              fmt::format(
                  "edge strain median {:.4f} p95 {:.4f} max {:.3f}; angle change p95 {:.2f} max {:.1f} deg; "
@@ -342,21 +344,27 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
         const double h = r.report.head_height;
         double worst = 0, largest = 0;
         int parts = 0;
-        for (const RigidPart& part : model.rigid_parts) {
+        for (std::size_t i = 0; i < model.rigid_parts.size(); ++i) {
+          const RigidPart& part = model.rigid_parts[i];
           if (part.vertices.empty()) continue;
           ++parts;
-          // One translation: every vertex moved by the first one's displacement.
+          // The report's similarity and the body's own scale, then one translation: every vertex
+          // moved as the first one.
+          const Eigen::Matrix3d a = i < r.report.body_maps.size()
+                                        ? r.report.body_maps[i]
+                                        : Eigen::Matrix3d(r.report.scale * r.report.rotation);
+          auto placed = [&](int v) -> Eigen::Vector3d { return a * model.mesh.V.row(v).transpose(); };
           const int v0 = part.vertices.front();
-          const Eigen::RowVector3d t = r.model.mesh.V.row(v0) - model.mesh.V.row(v0);
-          largest = std::max(largest, t.norm());
+          const Eigen::Vector3d t = r.model.mesh.V.row(v0).transpose() - placed(v0);
+          largest = std::max(largest, (t - r.report.translation).norm());
           for (int v : part.vertices)
-            worst = std::max(worst, (r.model.mesh.V.row(v) - model.mesh.V.row(v) - t).norm() / h);
+            worst = std::max(worst, (r.model.mesh.V.row(v).transpose() - placed(v) - t).norm() / h);
         }
         line(c, subject, worst <= tol,
-             fmt::format("{} bodies (eyeballs, teeth, tongue, ...) each moved by one translation (largest "
-                         "{:.3g}): largest departure {:.3g} "
-                         "head heights (at most {:.3g})",
-                         parts, largest, worst, tol));
+             fmt::format("{} bodies (eyeballs, teeth, tongue, ...) each moved by the similarity (scale "
+                         "{:.4g}) and one of its own (largest translation beyond the similarity's "
+                         "{:.3g}): largest departure {:.3g} head heights (at most {:.3g})",
+                         parts, r.report.scale, largest, worst, tol));
       });
 }
 
@@ -378,11 +386,12 @@ Expected<void> Runner::calibration_eyeballs(const ConformanceCase& c) {
                            [&](int v) { return v == pupils[0] || v == pupils[1]; }))
             continue;
           ++balls;
-          const double radius = body_radius(model.mesh, ball);
+          const double before = body_radius(model.mesh, ball),
+                       radius = body_radius(r.model.mesh, r.model.rigid_parts[i]);
           const Eigen::Vector3d centre = r.model.rigid_parts[i].pivot;
           for (Eigen::Index v = 0; v < model.mesh.V.rows(); ++v) {
             if (!skin[static_cast<std::size_t>(v)] ||
-                (model.mesh.V.row(v).transpose() - ball.pivot).norm() < radius)
+                (model.mesh.V.row(v).transpose() - ball.pivot).norm() < before)
               continue;
             const double depth = (radius - (r.model.mesh.V.row(v).transpose() - centre).norm()) / radius;
             if (depth > tol) ++inside;

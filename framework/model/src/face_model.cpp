@@ -44,10 +44,38 @@ int FaceModel::vertex_of(FeaturePointId id) const {
   return slot < 0 ? -1 : feature_vertex[static_cast<std::size_t>(slot)];
 }
 
+bool FaceModel::estimated(FeaturePointId id) const {
+  const int slot = feature_point_slot(id);
+  return slot >= 0 && feature_vertex[static_cast<std::size_t>(slot)] >= 0 &&
+         feature_uncertainty[static_cast<std::size_t>(slot)] >= 0;
+}
+
 std::optional<Eigen::Vector3d> FaceModel::feature_point(FeaturePointId id) const {
   const int v = vertex_of(id);
   if (v < 0 || v >= mesh.V.rows()) return std::nullopt;
   return Eigen::Vector3d(mesh.V.row(v).transpose());
+}
+
+std::optional<Eigen::Vector3d> FaceModel::eye_opening_centre(bool left) const {
+  const FeaturePointId corners[2][2] = {{{3, 8}, {3, 12}}, {{3, 7}, {3, 11}}};
+  const FeaturePointId lids[2][4] = {{{3, 2}, {3, 4}, {3, 10}, {3, 14}}, {{3, 1}, {3, 3}, {3, 9}, {3, 13}}};
+  auto a = feature_point(corners[left][0]), b = feature_point(corners[left][1]);
+  if (!a || !b) return std::nullopt;
+  // The corners' midpoint across, the lids' mean height and depth where there are lids.
+  Eigen::Vector3d centre = 0.5 * (*a + *b), lid = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (FeaturePointId id : lids[left])
+    if (auto p = feature_point(id)) lid += *p, ++n;
+  if (n > 0) centre.tail<2>() = 0.5 * (centre.tail<2>() + lid.tail<2>() / n);
+  return centre;
+}
+
+Expected<Fapu> FaceModel::fapu() const {
+  return measure_fapu([this](FeaturePointId id) -> std::optional<Eigen::Vector3d> {
+    auto p = feature_point(id);
+    if (!p && id.group == 3 && (id.index == 5 || id.index == 6)) return eye_opening_centre(id.index == 5);
+    return p;
+  });
 }
 
 double body_radius(const Mesh& mesh, const RigidPart& body) {

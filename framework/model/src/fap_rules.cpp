@@ -23,8 +23,8 @@ constexpr PlaneRule below_brow_l{{4, 1}, {4, 5}, 'z', {3, 1}};
 constexpr PlaneRule below_brow_r{{4, 2}, {4, 6}, 'z', {3, 2}};
 constexpr PlaneRule above_lid_l{{3, 13}, {3, 14}, 'z', {4, 3}};
 constexpr PlaneRule above_lid_r{{3, 13}, {3, 14}, 'z', {4, 4}};
-constexpr PlaneRule left_half{{9, 3}, {11, 1}, 'z', {3, 5}};
-constexpr PlaneRule right_half{{9, 3}, {11, 1}, 'z', {3, 6}};
+constexpr PlaneRule left_half{{9, 3}, {11, 1}, 'z', {3, 7}};        // kept: the left eye's outer corner
+constexpr PlaneRule right_half{{9, 3}, {11, 1}, 'z', {3, 12}};      // (not the pupils: a head may have none)
 constexpr PlaneRule below_jaw_line{{10, 7}, {10, 8}, 'z', {2, 1}};  // below the ear lobes
 
 // clang-format off

@@ -85,14 +85,18 @@ ModelReport check_model(const FaceModel& model) {
   }
 
   // Feature points: those the defined FAPs need must be there.
-  int present = 0;
+  int present = 0, estimated = 0;
   std::vector<std::string> missing_needed;
-  for (const FeaturePointInfo& fp : feature_points()) present += model.vertex_of(fp.id) >= 0;
+  for (const FeaturePointInfo& fp : feature_points()) {
+    present += model.vertex_of(fp.id) >= 0;
+    estimated += model.estimated(fp.id);
+  }
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n)
     if (model.fap[static_cast<std::size_t>(n)].defined && model.vertex_of(fap_info(n).feature_point) < 0)
       missing_needed.push_back(fmt::format("{} (FAP {})", fap_info(n).feature_point.str(), n));
   add(missing_needed.empty(), "feature points",
-      fmt::format("{} of {}{}", present, kFeaturePointCount,
+      fmt::format("{} of {}{}{}", present, kFeaturePointCount,
+                  estimated ? fmt::format(" ({} estimated)", estimated) : std::string(),
                   missing_needed.empty()
                       ? ""
                       : "; missing but needed: " + fmt::format("{}", fmt::join(missing_needed, ", "))));
@@ -110,6 +114,10 @@ ModelReport check_model(const FaceModel& model) {
 
   // Domains.
   const VertexAdjacency adjacency = vertex_adjacency(mesh);
+  auto model_fapu = model.fapu();
+  std::vector<char> on_body(static_cast<std::size_t>(mesh.V.rows()), 0);
+  for (const RigidPart& b : model.rigid_parts)
+    for (int v : b.vertices) on_body[static_cast<std::size_t>(v)] = 1;
   int defined = 0;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
@@ -120,12 +128,27 @@ ModelReport check_model(const FaceModel& model) {
     const int pieces = pieces_of(adjacency, s.domain, static_cast<std::size_t>(mesh.V.rows()));
     // Head rotation moves every piece of the model; other domains must be one piece.
     const bool whole = fap_rule(n) && fap_rule(n)->kind == DomainKind::everything;
-    const bool ok = !s.domain.empty() && holds && (whole || pieces == 1);
+    // Its region: at most max_reach_es ES0 from the feature point (but head rotation's, and a
+    // domain all on a body: an eyeball, the tongue).
+    std::string reach;
+    bool within = true;
+    const bool body = std::all_of(s.domain.begin(), s.domain.end(),
+                                  [&](int v) { return on_body[static_cast<std::size_t>(v)] != 0; });
+    if (model_fapu && holds && !whole && !body && model_fapu->es0 > 0) {
+      double far = 0;
+      for (int v : s.domain) far = std::max(far, (mesh.V.row(v) - mesh.V.row(fpv)).norm());
+      far /= model_fapu->es0;
+      within = far <= max_reach_es(n) * (1 + 1e-9);
+      reach = within ? fmt::format(", reach {:.3g} ES0", far)
+                     : fmt::format(", reach {:.3g} ES0: larger than its region (at most {} ES0)", far,
+                                   max_reach_es(n));
+    }
+    const bool ok = !s.domain.empty() && holds && (whole || pieces == 1) && within;
     add(ok, fmt::format("FAP {} {}", n, fap_info(n).name),
-        fmt::format("{} {}, {} vertices, {} piece{}{}",
+        fmt::format("{} {}, {} vertices, {} piece{}{}{}",
                     s.movement.empty() ? "(default movement)" : s.movement,
                     s.weighting.empty() ? "" : s.weighting, s.domain.size(), pieces, pieces == 1 ? "" : "s",
-                    holds ? "" : ", does not hold its feature point"));
+                    holds ? "" : ", does not hold its feature point", reach));
   }
   add(defined > 0, "FAPs with semantics", fmt::format("{} of {}", defined, kFapCount - 2));
 

@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 
 #include "fae/mesh/mesh_io.hpp"
+#include "fae/model/xface_fdp.hpp"
 
 namespace fae {
 namespace {
@@ -98,10 +100,59 @@ Expected<void> read_orientation(FaceModel& model, const std::filesystem::path& f
   return {};
 }
 
+// A feature point as a file gives it.
+struct ReadPoint {
+  FeaturePointId id;
+  int vertex;
+  int line;           // 1-based
+  std::string where;  // "file:line"
+};
+
+// Sets the points' vertices. The points sharing one vertex are, when `tolerant`, set aside into
+// `reading` (with a warning each), else the first such pair is an error.
+Expected<void> place_feature_points(FaceModel& model, const std::vector<ReadPoint>& read, bool tolerant,
+                                    Diagnostics& diag, FeaturePointReading* reading) {
+  std::vector<int> first_at(static_cast<std::size_t>(model.mesh.V.rows()), -1);  // index into read
+  std::vector<char> shared(read.size(), 0);
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    int& first = first_at[static_cast<std::size_t>(read[i].vertex)];
+    if (first >= 0 && !tolerant)
+      return make_error(
+          ErrorCode::parse,
+          fmt::format("{}: feature points {} and {} are the same vertex {}: each must have its own",
+                      read[i].where, read[static_cast<std::size_t>(first)].id.str(), read[i].id.str(),
+                      read[i].vertex));
+    if (first >= 0)
+      shared[i] = shared[static_cast<std::size_t>(first)] = 1;
+    else
+      first = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    const ReadPoint& r = read[i];
+    if (shared[i]) {
+      std::vector<std::string> others;
+      for (std::size_t j = 0; j < read.size(); ++j)
+        if (j != i && read[j].vertex == r.vertex) others.push_back(read[j].id.str());
+      const std::string reason = fmt::format("on vertex {} with {}: a placeholder, not a point of its own",
+                                             r.vertex, fmt::join(others, ", "));
+      diag.warn(r.where, fmt::format("feature point {} set aside: {}", r.id.str(), reason));
+      if (reading) reading->set_aside.push_back({r.id, r.vertex, r.line, reason});
+      continue;
+    }
+    model.feature_vertex[static_cast<std::size_t>(feature_point_slot(r.id))] = r.vertex;
+    if (reading) reading->given.push_back(r.id);
+  }
+  return {};
+}
+
+// Reads a map of feature points. In a semantics file (`positions_allowed` false) every problem is
+// an error. In a feature-point file the points sharing one vertex are, unless `strict`, set aside
+// into `reading` (with a warning each) instead; `reading` lists the points kept.
 Expected<void> read_feature_map(FaceModel& model, const std::filesystem::path& file, const YAML::Node& node,
-                                bool positions_allowed, Diagnostics& diag) {
+                                bool positions_allowed, Diagnostics& diag, bool strict = true,
+                                FeaturePointReading* reading = nullptr) {
   if (!node.IsMap()) return yaml_error(file, node, "feature_points: expected a map such as \"2.1\": 1234");
-  std::vector<std::string> seen(static_cast<std::size_t>(model.mesh.V.rows()));
+  std::vector<ReadPoint> read;
   for (const auto& kv : node) {
     const std::string name = kv.first.Scalar();
     if (name == "orientation") continue;  // beside the points in a feature-point file
@@ -113,6 +164,7 @@ Expected<void> read_feature_map(FaceModel& model, const std::filesystem::path& f
     if (kv.second.IsSequence() && positions_allowed) {
       auto p = vec3(file, kv.second);
       if (!p) return p.error();
+      if (model.mesh.V.rows() == 0) return yaml_error(file, kv.second, "the mesh has no vertices");
       // Nearest vertex to the given position (in the file's frame, as the mesh is now).
       Eigen::Index best = 0;
       (model.mesh.V.rowwise() - p->transpose()).rowwise().squaredNorm().minCoeff(&best);
@@ -131,18 +183,29 @@ Expected<void> read_feature_map(FaceModel& model, const std::filesystem::path& f
                                       name, *v, model.mesh.V.rows()));
       vertex = static_cast<int>(*v);
     }
-    const auto slot = static_cast<std::size_t>(feature_point_slot(*id));
-    if (model.feature_vertex[slot] >= 0)
+    if (std::any_of(read.begin(), read.end(), [&](const ReadPoint& r) { return r.id == *id; }))
       return yaml_error(file, kv.first, fmt::format("feature point {} is given twice", name));
-    std::string& other = seen[static_cast<std::size_t>(vertex)];
-    if (!other.empty())
-      return yaml_error(file, kv.second,
-                        fmt::format("feature points {} and {} are the same vertex {}: each must have its own",
-                                    other, name, vertex));
-    other = name;
-    model.feature_vertex[slot] = vertex;
+    read.push_back({*id, vertex, kv.second.Mark().line + 1, where(file, kv.second)});
   }
-  return {};
+  return place_feature_points(model, read, positions_allowed && !strict, diag, reading);
+}
+
+// An Xface .fdp file's points (fae/model/xface_fdp.hpp), as a feature-point file's.
+Expected<void> read_xface_points(FaceModel& model, const std::filesystem::path& file, Diagnostics& diag,
+                                 bool strict, FeaturePointReading& reading) {
+  auto x = read_xface_fdp(file);
+  if (!x) return x.error();
+  std::vector<ReadPoint> read;
+  for (const XfacePoint& p : x->points) {
+    const std::string at = fmt::format("{}:{}", file.string(), p.line);
+    if (p.vertex >= model.mesh.V.rows())
+      return make_error(ErrorCode::parse,
+                        fmt::format("{}: feature point {}: index {} is past the mesh (it has {} vertices; "
+                                    "indices are 0-based)",
+                                    at, p.id.str(), p.vertex, model.mesh.V.rows()));
+    read.push_back({p.id, p.vertex, p.line, at});
+  }
+  return place_feature_points(model, read, !strict, diag, &reading);
 }
 
 }  // namespace
@@ -239,6 +302,27 @@ Expected<FaceModel> load_model(const std::filesystem::path& file, Diagnostics& d
 
   if (root["feature_points"])
     if (auto r = read_feature_map(model, file, root["feature_points"], false, diag); !r) return r.error();
+  if (const YAML::Node est = root["estimated_feature_points"]) {
+    if (!est.IsMap())
+      return yaml_error(file, est, "estimated_feature_points: expected a map such as \"3.7\": 0.12");
+    for (const auto& kv : est) {
+      auto id = parse_feature_point(kv.first.Scalar());
+      if (!id)
+        return yaml_error(
+            file, kv.first,
+            fmt::format("'{}' is not an MPEG-4 feature point (2.1 .. 11.6)", kv.first.Scalar()));
+      const auto slot = static_cast<std::size_t>(feature_point_slot(*id));
+      if (model.feature_vertex[slot] < 0)
+        return yaml_error(
+            file, kv.first,
+            fmt::format("estimated feature point {} is not among the feature_points", id->str()));
+      auto u = scalar<double>(file, kv.second, "its uncertainty (a distance, model units)");
+      if (!u) return u.error();
+      if (!(*u >= 0) || !std::isfinite(*u))
+        return yaml_error(file, kv.second, "expected an uncertainty: a finite distance of 0 or more");
+      model.feature_uncertainty[slot] = *u;
+    }
+  }
 
   if (const YAML::Node bodies = root["bodies"]) {
     if (!bodies.IsMap()) return yaml_error(file, bodies, "bodies: expected a map of body name to its fields");
@@ -359,6 +443,16 @@ Expected<void> save_model(const FaceModel& model, const std::filesystem::path& f
     if (v >= 0) out << YAML::Key << fp.id.str() << YAML::Value << v;
   }
   out << YAML::EndMap;
+  if (std::any_of(feature_points().begin(), feature_points().end(),
+                  [&](const FeaturePointInfo& fp) { return model.estimated(fp.id); })) {
+    // Estimated from the others (fae semantics), with their uncertainty in model units.
+    out << YAML::Key << "estimated_feature_points" << YAML::Value << YAML::BeginMap;
+    for (const FeaturePointInfo& fp : feature_points())
+      if (model.estimated(fp.id))
+        out << YAML::Key << fp.id.str() << YAML::Value
+            << model.feature_uncertainty[static_cast<std::size_t>(feature_point_slot(fp.id))];
+    out << YAML::EndMap;
+  }
 
   out << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap;
   for (const RigidPart& b : model.rigid_parts) {
@@ -404,7 +498,13 @@ Expected<void> save_model(const FaceModel& model, const std::filesystem::path& f
   return {};
 }
 
-Expected<void> read_feature_points(FaceModel& model, const std::filesystem::path& file, Diagnostics& diag) {
+Expected<FeaturePointReading> read_feature_points(FaceModel& model, const std::filesystem::path& file,
+                                                  Diagnostics& diag, bool strict) {
+  if (is_xface_fdp(file)) {
+    FeaturePointReading reading;
+    if (auto r = read_xface_points(model, file, diag, strict, reading); !r) return r.error();
+    return reading;
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
@@ -416,8 +516,10 @@ Expected<void> read_feature_points(FaceModel& model, const std::filesystem::path
   if (!root.IsMap()) return yaml_error(file, root, "expected a map of feature points");
   if (auto r = read_orientation(model, file, root["orientation"]); !r) return r.error();
   const YAML::Node fps = root["feature_points"] ? root["feature_points"] : root;
-  if (auto r = read_feature_map(model, file, fps, true, diag); !r) return r.error();
-  return apply_orientation(model, file);
+  FeaturePointReading reading;
+  if (auto r = read_feature_map(model, file, fps, true, diag, strict, &reading); !r) return r.error();
+  if (auto r = apply_orientation(model, file); !r) return r.error();
+  return reading;
 }
 
 }  // namespace fae

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fae/mesh/mesh_components.hpp"
 #include "fae/model/semantics.hpp"
@@ -40,20 +41,32 @@ Eigen::Vector3d sphere_centre(const Mesh& mesh, const std::vector<int>& vertices
   return c;
 }
 
+// The reach of a piece rule's disc on the skin (an ear), in ES0.
+constexpr double kSkinPartReachEs = 0.9;
+
 }  // namespace
 
+double max_reach_es(int fap) {
+  if (fap == 3 || fap == 14 || fap == 15) return 2.5;
+  if (fap >= 65 && fap <= 68) return 1.3;
+  return 1.0;
+}
+
+bool fap_needs_body(int fap) { return (fap >= 23 && fap <= 30) || (fap >= 43 && fap <= 47); }
+
 Expected<double> rule_reach(const FaceModel& model, const FapRule& rule) {
+  auto fapu = model.fapu();
+  const double cap = fapu ? max_reach_es(rule.fap) * fapu->es0 : std::numeric_limits<double>::infinity();
   if (rule.unit != FapuKind::none) {
-    auto fapu = model.fapu();
     if (!fapu) return fapu.error();
-    return rule.factor * fapu->unit(rule.unit) * 1024.0;
+    return std::min(cap, rule.factor * fapu->unit(rule.unit) * 1024.0);
   }
   auto a = model.feature_point(rule.reach_from), b = model.feature_point(rule.reach_to);
   if (!a || !b)
     return make_error(ErrorCode::invalid_model,
                       fmt::format("FAP {}: its reach needs feature points {} and {}", rule.fap,
                                   rule.reach_from.str(), rule.reach_to.str()));
-  return rule.factor * (*a - *b).norm();
+  return std::min(cap, rule.factor * (*a - *b).norm());
 }
 
 bool inside_planes(const FaceModel& model, const FapRule& rule, const Eigen::Vector3d& p) {
@@ -165,6 +178,18 @@ Expected<DeriveReport> derive_semantics(FaceModel& model) {
     const FapInfo& info = fap_info(rule.fap);
     const FeaturePointId fp = info.feature_point;
     const int centre = model.vertex_of(fp);
+    if (fap_needs_body(rule.fap) && (centre < 0 || piece[static_cast<std::size_t>(centre)] == skin_piece)) {
+      const char* part = fp.group == 6 ? "tongue" : "eyeball";
+      report.not_applicable.push_back(rule.fap);
+      report.not_applicable_why.push_back(
+          centre < 0
+              ? fmt::format("FAP {} {}: not applicable, the head has no {} (feature point {} absent)",
+                            rule.fap, info.name, part, fp.str())
+              : fmt::format("FAP {} {}: not applicable, the head has no {} (feature point {} is on the "
+                            "skin)",
+                            rule.fap, info.name, part, fp.str()));
+      continue;
+    }
     if (centre < 0) {
       report.derived.push_back(
           fmt::format("FAP {} {}: not derived, feature point {} is missing", rule.fap, info.name, fp.str()));
@@ -174,13 +199,24 @@ Expected<DeriveReport> derive_semantics(FaceModel& model) {
     if (rule.kind == DomainKind::everything) {
       for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
         if (piece[static_cast<std::size_t>(v)] >= 0) domain.push_back(int(v));
-    } else if (rule.kind == DomainKind::piece) {
+    } else if (rule.kind == DomainKind::piece && piece[static_cast<std::size_t>(centre)] != skin_piece) {
       domain = piece_vertices(piece[static_cast<std::size_t>(centre)]);
     } else {
+      // A disc; a part of the skin where the rule would take its piece (an ear that is not a mesh
+      // of its own): a disc of the ear's size, on its side of the midline.
+      FapRule disc = rule;
+      if (rule.kind == DomainKind::piece) {
+        disc.kind = DomainKind::disc;
+        disc.unit = FapuKind::es;
+        disc.factor = kSkinPartReachEs;
+        disc.planes = {
+            PlaneRule{{9, 3}, {11, 1}, 'z', fp.index % 2 ? FeaturePointId{3, 7} : FeaturePointId{3, 12}},
+            PlaneRule{}};
+      }
       std::vector<char> same_piece(piece.size());
       for (std::size_t v = 0; v < piece.size(); ++v)
         same_piece[v] = piece[v] == piece[static_cast<std::size_t>(centre)];
-      auto d = disc_domain(model, rule, adjacency, same_piece);
+      auto d = disc_domain(model, disc, adjacency, same_piece);
       if (!d) {
         report.derived.push_back(
             fmt::format("FAP {} {}: not derived: {}", rule.fap, info.name, d.error().message));

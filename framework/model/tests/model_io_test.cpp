@@ -7,6 +7,7 @@
 
 #include "fae/mesh/mesh_io.hpp"
 #include "fae/model/head.hpp"
+#include "fae/model/xface_fdp.hpp"
 #include "testing.hpp"
 
 namespace fae {
@@ -147,6 +148,73 @@ TEST(FeaturePointFile, ByVertexOrByPosition) {
   EXPECT_EQ(m.vertex_of({3, 5}), 2);
   ASSERT_EQ(diag.items().size(), 1u);
   EXPECT_TRUE(has(diag.items()[0].message, "vertex 2 is the nearest"));
+}
+
+// ---- Xface .fdp files ------------------------------------------------------------------------
+
+TEST(XfaceFdp, ReadsPointsIndicesAndInfluencesWithTheFapOneBased) {
+  const std::string text =
+      "<xfdp>\n"
+      "  <head><file version=\"0.2\"/></head>\n"
+      "  <source><entity alias=\"Rest\" category=\"Expression\"><mesh file=\"alice.wrl\" "
+      "format=\"wrl\"/></entity></source>\n"
+      "  <fdp name=\"2.1\" index=\"17\" affects=\"alice.wrl_0\">\n"
+      "    <indices>17 18 19</indices>\n"
+      "    <influence fap=\"2\" type=\"RaisedCosInfluenceWaveY\" weight=\"-0.25\"/>\n"
+      "  </fdp>\n"
+      "  <fdp name=\"4.1\" index=\"0\" affects=\"alice.wrl_0\"/>\n"
+      "</xfdp>\n";
+  auto x = parse_xface_fdp(text, "alice.fdp", "/faces");
+  ASSERT_TRUE(x) << x.error().message;
+  EXPECT_EQ(x->version, "0.2");
+  EXPECT_EQ(x->mesh, "alice.wrl");
+  ASSERT_EQ(x->points.size(), 2u);
+  EXPECT_EQ(x->points[0].id.str(), "2.1");
+  EXPECT_EQ(x->points[0].vertex, 17);
+  EXPECT_EQ(x->points[0].line, 4);
+  EXPECT_EQ(x->points[0].indices, (std::vector<int>{17, 18, 19}));
+  ASSERT_EQ(x->points[0].influences.size(), 1u);
+  EXPECT_EQ(x->points[0].influences[0].fap, 3);  // fap="2" is FAP 3, open_jaw
+  EXPECT_DOUBLE_EQ(x->points[0].influences[0].weight, -0.25);
+  EXPECT_EQ(x->points[1].vertex, 0);
+  EXPECT_EQ(x->points[1].line, 8);
+  // Written and read back: the same.
+  auto back = parse_xface_fdp(format_xface_fdp(*x), "again.fdp");
+  ASSERT_TRUE(back) << back.error().message;
+  ASSERT_EQ(back->points.size(), 2u);
+  EXPECT_EQ(back->points[0].indices, x->points[0].indices);
+  EXPECT_EQ(back->points[0].influences[0].fap, 3);
+  EXPECT_EQ(back->mesh, "alice.wrl");
+}
+
+TEST(XfaceFdp, EveryMalformedFileIsNamedWithItsLine) {
+  const std::string head = "<xfdp>\n";
+  struct Case {
+    std::string text, expected;
+  };
+  const Case cases[] = {
+      {"<xfdp><fdp name=", "x.fdp:1: not XML"},
+      {"<other/>", "x.fdp: not an Xface FDP file: no <xfdp> element"},
+      {head + "</xfdp>", "x.fdp: no <fdp> feature points in the file"},
+      {head + "<fdp index=\"3\"/></xfdp>", "x.fdp:2: <fdp> without a name"},
+      {head + "<fdp name=\"12.1\" index=\"3\"/></xfdp>", "x.fdp:2: '12.1' is not an MPEG-4 feature point"},
+      {head + "<fdp name=\"2.1\"/></xfdp>", "x.fdp:2: feature point 2.1: index '' is not a vertex index"},
+      {head + "<fdp name=\"2.1\" index=\"-4\"/></xfdp>", "index '-4' is not a vertex index"},
+      {head + "<fdp name=\"2.1\" index=\"4x\"/></xfdp>", "index '4x' is not a vertex index"},
+      {head + "<fdp name=\"2.1\" index=\"4\"/>\n<fdp name=\"2.1\" index=\"5\"/></xfdp>",
+       "x.fdp:3: feature point 2.1 is given twice"},
+      {head + "<fdp name=\"2.1\" index=\"4\"><indices>1 b 3</indices></fdp></xfdp>",
+       "feature point 2.1: 'b' in <indices> is not a vertex index"},
+      {head + "<fdp name=\"2.1\" index=\"4\">\n<influence fap=\"68\" weight=\"1\"/></fdp></xfdp>",
+       "x.fdp:3: feature point 2.1: influence fap '68' is not a FAP index 0 .. 67"},
+      {head + "<fdp name=\"2.1\" index=\"4\"><influence fap=\"3\" weight=\"nan\"/></fdp></xfdp>",
+       "influence weight 'nan' is not a finite number"},
+  };
+  for (const Case& c : cases) {
+    auto x = parse_xface_fdp(c.text, "x.fdp");
+    ASSERT_FALSE(x) << c.text;
+    EXPECT_TRUE(has(x.error().message, c.expected)) << c.text << "\n" << x.error().message;
+  }
 }
 
 }  // namespace

@@ -247,11 +247,12 @@ TEST_F(ThirdPartyModel, BadFeaturePointFilesGiveTheFileLineAndProblem) {
     const char* file;
     std::string text;
     std::string expected;  // after "<file>:"
+    const char* flags = "";
   };
   const Case cases[] = {
       {"unknown.yaml", good + "12.1: [0, 0, 0]\n", "86: '12.1' is not an MPEG-4 feature point"},
       {"same_vertex.yaml", replace("2.3", "2.3: " + position_of_2_2),
-       fmt::format("4: feature points 2.2 and 2.3 are the same vertex {}", vertex(fp(2, 2)))},
+       fmt::format("4: feature points 2.2 and 2.3 are the same vertex {}", vertex(fp(2, 2))), " --strict"},
       {"orientation.yaml", "orientation: {up: +z, front: +z}" + good.substr(good.find('\n')),
        "1: orientation: up '+z' and front '+z' must be different axes"},
       {"out_of_range.yaml", replace("2.1", fmt::format("2.1: {}", head_->vertices.size())),
@@ -261,12 +262,22 @@ TEST_F(ThirdPartyModel, BadFeaturePointFilesGiveTheFileLineAndProblem) {
   ASSERT_EQ(position_of_2_2.front(), '[');
   for (const Case& c : cases) {
     const auto file = dir_->write(c.file, c.text);
-    const FaeRun r = fae("semantics " + quoted(path("quad.obj")) + " --feature-points " + quoted(file) +
-                         " -o " + quoted(path("bad_model.yaml")));
+    const FaeRun r = fae("semantics " + quoted(path("quad.obj")) + c.flags + " --feature-points " +
+                         quoted(file) + " -o " + quoted(path("bad_model.yaml")));
     EXPECT_EQ(r.code, 1) << c.file << ":\n" << r.out;
     EXPECT_TRUE(has(r.out, file.string() + ":" + c.expected)) << c.file << ":\n" << r.out;
     EXPECT_FALSE(std::filesystem::exists(path("bad_model.yaml"))) << c.file;
   }
+  // Without --strict, two points on one vertex are placeholders: both set aside with a warning
+  // naming the file and line, then estimated.
+  const auto file = dir_->write("same_vertex.yaml", replace("2.3", "2.3: " + position_of_2_2));
+  const FaeRun r = fae("semantics " + quoted(path("quad.obj")) + " --feature-points " + quoted(file) +
+                       " -o " + quoted(path("tolerant_model.yaml")));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(has(r.out, file.string() + ":4: feature point 2.3 set aside: on vertex")) << r.out;
+  EXPECT_TRUE(has(r.out, file.string() + ":3: feature point 2.2 set aside: on vertex")) << r.out;
+  EXPECT_TRUE(has(r.out, "estimated 2.2 at vertex")) << r.out;
+  EXPECT_TRUE(has(r.out, "estimated 2.3 at vertex")) << r.out;
 }
 
 }  // namespace

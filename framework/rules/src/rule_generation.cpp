@@ -119,6 +119,9 @@ Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, s
 
 }  // namespace
 
+// An eyeball's radius in eye widths (corner to corner, about 30 mm for a 24 mm eyeball).
+constexpr double kEyeballRadiusPerEyeWidth = 0.4;
+
 Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::string& movement) {
   const FapInfo& info = fap_info(fap);
   const Eigen::Vector3d fp = model.feature_point(info.feature_point).value_or(Eigen::Vector3d::Zero());
@@ -146,6 +149,13 @@ Eigen::Vector3d movement_pivot(const FaceModel& model, int fap, const std::strin
       if (const RigidPart* e = model.rigid_part(name))
         if (!best || (e->pivot - fp).norm() < (best->pivot - fp).norm()) best = e;
     if (best) return best->pivot;
+    // No eyeballs: behind the eye opening's centre by the radius an eyeball of its width would
+    // have (0.4 of the corner-to-corner width).
+    const bool left = fp.x() > 0;
+    auto a = model.feature_point(left ? FeaturePointId{3, 7} : FeaturePointId{3, 8});
+    auto b = model.feature_point(left ? FeaturePointId{3, 11} : FeaturePointId{3, 12});
+    if (auto c = model.eye_opening_centre(left); c && a && b)
+      return *c - Eigen::Vector3d(0, 0, kEyeballRadiusPerEyeWidth * (*a - *b).norm());
   }
   return fp;
 }

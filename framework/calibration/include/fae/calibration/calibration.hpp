@@ -1,17 +1,23 @@
 #pragma once
 // The calibration block (FAE paper §3.2, docs/calibration.md): reshape a face model so that its
-// feature points land on those of an FDP. A displacement field D = A + R, A the least-squares
+// feature points land on those of an FDP. First the similarity (rotation, uniform scale,
+// translation; Umeyama's least squares) from the model's feature points to the FDP's is applied to
+// the whole model — skin, bodies, pivots, lengths in parameters — so that an FDP in any units,
+// placement and orientation gives the same shape up to that similarity. Then a displacement field
+// D = A + R, A the least-squares
 // affine map of the model's feature points x_j onto the transmitted y_j (the global part) and R a
 // multilevel RBF, sum_j w_j phi(|x - x_j| / rho), of what A leaves, so that D(x_j) = y_j - x_j
 // exactly; every vertex x moves to x + D(x). Bodies apart from the skin (eyeballs, teeth, tongue,
-// spine: the model's rigid_parts, whether or not their own FAPs bend them) move as a whole by
-// one translation — the displacement of the transmitted point they hold, the mean of several, or
-// D at their pivot — and are never distorted; when a part holds several points whose
-// displacements differ (the quad head's teeth are taller than the built-in head's) those points
-// cannot all land and are reported (CalibrationReport::inexact). Optionally the model gets
+// spine: the model's rigid_parts, whether or not their own FAPs bend them) move, after the
+// similarity, as a whole by one translation — the displacement of the transmitted point they
+// hold, or D at their pivot — or, holding several points, by the scale of their spread about
+// their centroid and the translation onto it; they are never distorted. When a part's points
+// differ beyond that (the quad head's tongue is of another shape) they cannot all land and are
+// reported (CalibrationReport::inexact). Optionally the model gets
 // texture coordinates: the FDP's projection of the reshaped model, warped by a 2D field of the
 // same kind so the feature points land on the FDP's texture coordinates
 // (fae/calibration/texture_calibration.hpp). Model units; the frame of fae/mesh/mesh.hpp.
+#include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
@@ -41,7 +47,14 @@ struct CalibrationOptions {
 };
 
 struct CalibrationReport {
-  double head_height = 0;          // of the input model, model units
+  // The similarity from the model's feature points to the FDP's, applied to the whole model first:
+  // p -> scale * rotation * p + translation (identity rotation and scale 1 with fewer than 3 points
+  // or points on one line: then a translation).
+  double scale = 1;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double rotation_degrees = 0;     // the rotation's angle
+  double head_height = 0;          // of the model after the similarity (the FDP's units)
   int points = 0;                  // transmitted feature points used
   int levels = 0;                  // levels of the geometry fit
   std::vector<std::string> notes;  // fallbacks taken (constant polynomial, one level, ...), in order
@@ -51,9 +64,13 @@ struct CalibrationReport {
   std::vector<FeaturePointId> inexact;
   double rigid_max_miss = 0;
   std::vector<std::string> rigid;  // one line per rigid part: how it was moved
-  int cleared = 0;                 // skin vertices moved back out of an eyeball (clear_eyeballs)
-  int untangled = 0;               // free vertices moved to undo faces the warp turned over
-  int inverted_faces = 0;          // faces whose normal turned by 90 degrees or more, after that
+  // Per rigid part (as the model's rigid_parts): the linear part of the map that moved it (the
+  // similarity's scale * rotation, then its own similarity from the transmitted points it holds,
+  // when it holds 2 or more): a vertex v goes to body_maps[i] * v + a translation of the part's.
+  std::vector<Eigen::Matrix3d> body_maps;
+  int cleared = 0;         // skin vertices moved back out of an eyeball (clear_eyeballs)
+  int untangled = 0;       // free vertices moved to undo faces the warp turned over
+  int inverted_faces = 0;  // faces whose normal turned by 90 degrees or more, after that
   Fapu fapu_before, fapu_after;
   // Texture (when done).
   bool textured = false;
@@ -76,16 +93,35 @@ struct Untangled {
 Untangled untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 
 // Keeps the skin off the eyeballs (the bodies holding the pupils, 3.5 and 3.6, as the eyeball FAPs
-// turn them): the warp moves an eyeball by one translation and the lids around it as the field
-// goes, which can take them into the ball. A free skin vertex (not a transmitted feature point)
-// outside a ball before the warp and nearer its centre than r + min(c, r / 10) after it (r the
-// ball's radius, the median distance of its vertices from its pivot; c the vertex's clearance
-// before) goes back out to that distance, in the direction it had from the centre before the
-// warp: the lids lie over the ball as they did and keep their thickness, up to a tenth of its
-// radius (docs/calibration.md, "Eyelids").
+// turn them): the warp moves an eyeball as a whole (translated, scaled with its eye) and the
+// lids around it as the field goes, which can take them into the ball. A free skin vertex (not a
+// transmitted feature point) outside a ball before the warp and nearer its centre than
+// r + min(k c, r / 10) after it (r the ball's radius after, the median distance of its vertices
+// from its pivot; k its scale, r over the radius before; c the vertex's clearance before) goes
+// back out to that distance, in the direction it had from the centre before the warp: the lids
+// lie over the ball as they did and keep their thickness, up to a tenth of its radius
+// (docs/calibration.md, "Eyelids").
 // Returns how many vertices it moved. Part of calibrate(), before the untangling; exposed for
 // its tests.
 int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped);
+
+// A similarity p -> scale * rotation * p + translation.
+struct Similarity {
+  double scale = 1;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return scale * (rotation * p) + translation; }
+  double degrees() const;  // the rotation's angle
+};
+// The least-squares similarity taking the rows of `from` to those of `to` (Umeyama); a
+// translation when there are fewer than 3 points, they lie on one line, or the fit is degenerate.
+Similarity fit_similarity(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to);
+
+// The model under p -> scale * rotation * p + translation: every vertex, the bodies' pivots,
+// pivots and lengths kept in FAP parameters (pivot_x/y/z; radius, pupil_radius scaled). Its
+// shape, bodies included, is unchanged up to the similarity.
+FaceModel transformed(const FaceModel& model, double scale, const Eigen::Matrix3d& rotation,
+                      const Eigen::Vector3d& translation);
 
 struct Calibration {
   FaceModel model;  // the reshaped model: new positions, pivots, UVs; same topology and semantics

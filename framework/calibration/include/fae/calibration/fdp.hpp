@@ -15,6 +15,7 @@
 #include "fae/core/error.hpp"
 #include "fae/core/feature_point.hpp"
 #include "fae/model/face_model.hpp"
+#include "fae/model/xface_fdp.hpp"
 
 namespace fae {
 
@@ -63,6 +64,13 @@ Expected<Fdp> parse_fdp(std::string_view text, const std::string& source,
 // The file form (shortest round-trip decimals: reading it back gives the same doubles).
 std::string format_fdp(const Fdp& fdp);
 Expected<void> write_fdp(const Fdp& fdp, const std::filesystem::path& file);
+
+// The FDP of an Xface .fdp file (fae/model/xface_fdp.hpp) and the head's mesh it indexes (in the
+// mesh file's frame, as read): each point at its vertex's position. Points sharing a vertex with
+// another (placeholders) are left out, each with a line in `left_out`. Errors: an index past the
+// mesh (naming the file, line and index), no point left.
+Expected<Fdp> fdp_from_xface(const XfaceFdp& xface, const Mesh& mesh,
+                             std::vector<std::string>* left_out = nullptr);
 
 // The FDP of an annotated model: every feature point it has, at its vertex; no texture.
 Fdp extract_fdp(const FaceModel& model);

@@ -32,6 +32,13 @@ struct Mesh {
   int part_index(const std::string& name) const;
 };
 
+// The mesh without the faces of the parts named, and without the vertices only they used (as
+// another tool keeps eyeballs, teeth and tongue in meshes of their own). `old_to_new`, when
+// given, maps each vertex to its index in the result (-1: removed). UVs, normals and the other
+// parts are kept.
+Mesh without_parts(const Mesh& mesh, const std::vector<std::string>& parts,
+                   std::vector<int>* old_to_new = nullptr);
+
 // A face of texture coordinates u0, u1, u2 on a texture that wraps around in u crosses the seam
 // when they span more than one half: it is drawn with its corners of u < 0.5 at u + 1.
 inline bool crosses_u_seam(double u0, double u1, double u2) {

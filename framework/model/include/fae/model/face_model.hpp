@@ -61,16 +61,26 @@ struct FaceModel {
   Mesh mesh;                        // in the standard frame
   Orientation orientation;
   std::array<int, kFeaturePointCount> feature_vertex;  // by feature_point_slot(); -1 = absent
+  // By feature_point_slot(): < 0 for a point given (or absent); for a point estimated from the
+  // others (fae semantics), its uncertainty, a distance in model units.
+  std::array<double, kFeaturePointCount> feature_uncertainty;
   std::vector<RigidPart> rigid_parts;
   std::array<FapSemantics, kFapCount + 1> fap;  // by FAP number; [0] unused
 
-  FaceModel() { feature_vertex.fill(-1); }
+  FaceModel() {
+    feature_vertex.fill(-1);
+    feature_uncertainty.fill(-1);
+  }
+  bool estimated(FeaturePointId id) const;  // an estimate, not a point given
 
   int vertex_of(FeaturePointId id) const;  // -1 when absent
   std::optional<Eigen::Vector3d> feature_point(FeaturePointId id) const;
-  Expected<Fapu> fapu() const {
-    return measure_fapu([this](FeaturePointId id) { return feature_point(id); });
-  }
+  // The FAPU of the feature points. A head without eyeballs has no pupil points: 3.5 and 3.6 are
+  // then the centres of the eye openings, the mean of the eye's corners and lid points it has
+  // (3.7, 3.11, 3.1, 3.3, 3.9, 3.13 for the left eye; 3.8, 3.12, 3.2, 3.4, 3.10, 3.14 for the right;
+  // at least both corners).
+  Expected<Fapu> fapu() const;
+  std::optional<Eigen::Vector3d> eye_opening_centre(bool left) const;
   const RigidPart* rigid_part(const std::string& name) const;
   // Vertices of the mesh parts named (all of a part's faces' vertices), sorted.
   std::vector<int> part_vertices(const std::vector<std::string>& part_names) const;

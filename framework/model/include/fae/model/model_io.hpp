@@ -24,8 +24,22 @@ Expected<void> save_model(const FaceModel& model, const std::filesystem::path& s
 // "2.1: [x, y, z]" (a position; the nearest vertex is taken and reported), optionally with
 // `orientation: {up: +z, front: -y}`. Fills model.feature_vertex and model.orientation; the
 // model's mesh must already be loaded in the file's frame (it is rotated here).
-Expected<void> read_feature_points(FaceModel& model, const std::filesystem::path& file,
-                                   Diagnostics& diagnostics);
+// Placeholders are read tolerantly: points that share one vertex (several groups on vertex 0,
+// 9.4 .. 9.15 on one vertex, pupils on the lid points) are each warned about with the file, line
+// and point, and set aside (left out, to be estimated like a missing one); with `strict` the first
+// such pair is an error, as is every other problem in any case.
+struct SetAsideFeaturePoint {
+  FeaturePointId id;
+  int vertex = -1;  // the vertex the file gave
+  int line = 0;     // 1-based line in the file; 0 when not from a file
+  std::string reason;
+};
+struct FeaturePointReading {
+  std::vector<FeaturePointId> given;  // kept, in file order
+  std::vector<SetAsideFeaturePoint> set_aside;
+};
+Expected<FeaturePointReading> read_feature_points(FaceModel& model, const std::filesystem::path& file,
+                                                  Diagnostics& diagnostics, bool strict = false);
 
 // "0-3 7 9-10": sorted vertex lists written compactly, and read back.
 std::string format_vertex_ranges(const std::vector<int>& vertices);

@@ -56,7 +56,15 @@ std::span<const FapRule> fap_rules();
 struct DeriveReport {
   std::vector<std::string> derived;  // what was filled in, one line each
   std::vector<std::string> kept;     // what the model already defined and was kept
+  // FAPs of parts the head does not have (eyeballs 23 .. 30 without eyeballs, tongue 43 .. 47
+  // without a tongue): left out, not an error; a stream sending them still decodes.
+  std::vector<int> not_applicable;
+  std::vector<std::string> not_applicable_why;  // one line each, as not_applicable
 };
+
+// Whether FAP n moves a part of its own (an eyeball, the tongue): a body apart from the skin
+// holding its feature point. Such a FAP does not apply to a head without that part.
+bool fap_needs_body(int fap);
 
 // Fills what the model does not define: its bodies — the connected pieces at the eyes (3.5, 3.6),
 // the teeth (9.10, 9.11) and the spine (7.1), rigid, each turning about its centroid (a sphere's
@@ -71,7 +79,16 @@ Expected<DeriveReport> derive_semantics(FaceModel& model);
 Expected<std::vector<int>> disc_domain(const FaceModel& model, const FapRule& rule,
                                        const VertexAdjacency& adjacency, const std::vector<char>& allowed);
 
-// The reach of FAP n's rule on this model, in model units.
+// The farthest FAP n's derived domain may reach from its feature point, in ES0: the jaw's region
+// (FAPs 3, 14, 15) 2.5, an ear's (65 .. 68) 1.3, every other 1.0 — about 1.3 to 1.5 times the
+// most the rules reach on the built-in head in its shapes and on the quad head (1.94, 1.04, 0.66:
+// docs/formats/semantics.md). A rule's reach is capped there (a reach measured between wrong
+// feature points would take the whole head), and `fae model check` fails a domain reaching
+// farther (but head rotation's, and a body's own).
+double max_reach_es(int fap);
+
+// The reach of FAP n's rule on this model, in model units (at most max_reach_es ES0 when the
+// model has FAPU).
 Expected<double> rule_reach(const FaceModel& model, const FapRule& rule);
 // Whether point p is on the kept side of every plane of the rule.
 bool inside_planes(const FaceModel& model, const FapRule& rule, const Eigen::Vector3d& p);

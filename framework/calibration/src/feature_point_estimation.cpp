@@ -1,0 +1,203 @@
+// Setting aside and estimating feature points (fae/calibration/feature_point_estimation.hpp).
+#include "fae/calibration/feature_point_estimation.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fae/mesh/mesh_components.hpp"
+
+namespace fae {
+namespace {
+
+using Matrix = Eigen::MatrixXd;
+
+bool is_eye_point(FeaturePointId id) { return id.group == 3 && id.index != 5 && id.index != 6; }
+
+// The body of `model` (index into rigid_parts) holding vertex v, or -1 (the skin).
+int body_of(const FaceModel& model, int v) {
+  for (std::size_t i = 0; i < model.rigid_parts.size(); ++i) {
+    const auto& vs = model.rigid_parts[i].vertices;
+    if (std::find(vs.begin(), vs.end(), v) != vs.end()) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+std::vector<FeaturePointId> estimation_needs(const FaceModel& target) {
+  std::vector<FeaturePointId> missing;
+  for (FeaturePointId id :
+       {FeaturePointId{2, 1}, FeaturePointId{8, 3}, FeaturePointId{8, 4}, FeaturePointId{9, 3}})
+    if (target.vertex_of(id) < 0) missing.push_back(id);
+  int eye = 0;
+  for (const FeaturePointInfo& fp : feature_points())
+    eye += is_eye_point(fp.id) && target.vertex_of(fp.id) >= 0;
+  if (eye < 2) missing.push_back({3, 7});  // stands for "two eye points"
+  return missing;
+}
+
+Expected<FeaturePointEstimation> estimate_feature_points(FaceModel& target, const FaceModel& reference,
+                                                         const EstimationOptions& options,
+                                                         const std::string& source) {
+  FeaturePointEstimation out;
+  const double reference_height = head_height(reference.mesh);
+  if (!(reference_height > 0))
+    return make_error(ErrorCode::invalid_model,
+                      "estimating feature points: the reference head has no height");
+
+  // The given points the reference also has.
+  std::vector<FeaturePointId> given;
+  for (const FeaturePointInfo& fp : feature_points())
+    if (target.vertex_of(fp.id) >= 0 && reference.vertex_of(fp.id) >= 0) given.push_back(fp.id);
+  auto rows = [&](const std::vector<FeaturePointId>& ids, const FaceModel& m, std::size_t skip) {
+    Matrix x(static_cast<Eigen::Index>(ids.size() - (skip < ids.size())), 3);
+    for (std::size_t i = 0, k = 0; i < ids.size(); ++i)
+      if (i != skip) x.row(Eigen::Index(k++)) = m.feature_point(ids[i])->transpose();
+    return x;
+  };
+
+  // Far points, worst first, one at a time: each judged by the similarity of the others.
+  std::vector<double> residuals;
+  while (given.size() >= 6) {
+    residuals.assign(given.size(), 0);
+    std::size_t worst = 0;
+    double worst_ratio = 0, worst_limit = 0;
+    for (std::size_t i = 0; i < given.size(); ++i) {
+      const Similarity s = fit_similarity(rows(given, reference, i), rows(given, target, i));
+      const Eigen::Vector3d at = s(*reference.feature_point(given[i]));
+      residuals[i] = (at - *target.feature_point(given[i])).norm();
+      const double limit = options.outlier_head_heights * reference_height * s.scale;
+      if (residuals[i] / limit > worst_ratio)
+        worst = i, worst_ratio = residuals[i] / limit, worst_limit = limit;
+    }
+    if (worst_ratio <= 1) break;
+    const FeaturePointId id = given[worst];
+    const int v = target.vertex_of(id);
+    const std::string reason =
+        fmt::format("{:.4g} from where the other points put it (more than {:.4g}, {} head heights)",
+                    residuals[worst], worst_limit, options.outlier_head_heights);
+    if (!options.set_aside_outliers)
+      return make_error(ErrorCode::out_of_range,
+                        fmt::format("{}: feature point {} at vertex {} is {}", source, id.str(), v, reason));
+    out.set_aside.push_back({id, v, 0, reason});
+    target.feature_vertex[static_cast<std::size_t>(feature_point_slot(id))] = -1;
+    given.erase(given.begin() + std::ptrdiff_t(worst));
+  }
+  out.kept = static_cast<int>(given.size());
+  out.typical_residual = median(residuals);
+  if (!options.estimate) return out;
+
+  bool complete = true;
+  for (const FeaturePointInfo& fp : feature_points())
+    complete &= target.vertex_of(fp.id) >= 0 || reference.vertex_of(fp.id) < 0;
+  if (complete) return out;
+  if (const auto needs = estimation_needs(target); !needs.empty()) {
+    std::vector<std::string> names;
+    for (FeaturePointId id : needs) names.push_back(id == FeaturePointId{3, 7} ? "two eye points" : id.str());
+    return make_error(
+        ErrorCode::invalid_model,
+        fmt::format("{}: cannot estimate the missing feature points without {} (needed at the "
+                    "least: the chin 2.1, the mouth corners 8.3 and 8.4, the nose tip 9.3 and two "
+                    "eye points of 3.1 .. 3.14)",
+                    source, fmt::join(names, ", ")));
+  }
+
+  // The reference calibrated onto the points kept.
+  Fdp fdp;
+  fdp.source = source;
+  for (FeaturePointId id : given) fdp.points.push_back({id, *target.feature_point(id), 0});
+  CalibrationOptions co = options.calibration;
+  co.texture = false;
+  auto calibrated = calibrate(reference, fdp, co);
+  if (!calibrated) return calibrated.error().with_context("estimating the missing feature points");
+  const FaceModel& warped = calibrated->model;
+  const Similarity placed =
+      fit_similarity(rows(given, reference, given.size()), rows(given, target, given.size()));
+  out.scale = placed.scale;
+  out.rotation_degrees = placed.degrees();
+
+  // Where each kind of point may go: skin points on the pieces holding given skin points, body
+  // points on the other pieces.
+  const MeshComponents pieces = connected_components(target.mesh);
+  const auto& piece = pieces.vertex_component;
+  std::vector<char> skin_piece(static_cast<std::size_t>(std::max(pieces.count, 0)), 0);
+  for (FeaturePointId id : given)
+    if (body_of(reference, reference.vertex_of(id)) < 0) {
+      const int p = piece[static_cast<std::size_t>(target.vertex_of(id))];
+      if (p >= 0) skin_piece[static_cast<std::size_t>(p)] = 1;
+    }
+  const auto nv = static_cast<std::size_t>(target.mesh.V.rows());
+  std::vector<char> taken(nv, 0);
+  for (const FeaturePointInfo& fp : feature_points())
+    if (const int v = target.vertex_of(fp.id); v >= 0) taken[static_cast<std::size_t>(v)] = 1;
+
+  for (const FeaturePointInfo& fp : feature_points()) {
+    if (target.vertex_of(fp.id) >= 0) continue;
+    const int rv = reference.vertex_of(fp.id);
+    if (rv < 0) continue;
+    const Eigen::Vector3d at = warped.mesh.V.row(rv).transpose();
+    const int body = body_of(reference, rv);
+    // A body's point must lie on a body of the target near where the reference's is: within
+    // the reference body's radius (as warped) of the point.
+    const bool on_body = body >= 0;
+    double reach = std::numeric_limits<double>::infinity();
+    if (on_body) {
+      // Its size about its own centroid (a body's pivot may lie far off it: the lower teeth turn
+      // about the jaw's joint).
+      RigidPart b = warped.rigid_parts[static_cast<std::size_t>(body)];
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (int v : b.vertices) centroid += warped.mesh.V.row(v).transpose();
+      b.pivot = centroid / double(std::max<std::size_t>(1, b.vertices.size()));
+      reach = std::max(body_radius(warped.mesh, b), 1e-12);
+    }
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < nv; ++v) {
+      const int p = piece[v];
+      if (taken[v] || p < 0) continue;
+      if (skin_piece[static_cast<std::size_t>(p)] == on_body) continue;
+      const double d2 = (target.mesh.V.row(Eigen::Index(v)).transpose() - at).squaredNorm();
+      if (d2 < best_d2) best_d2 = d2, best = static_cast<int>(v);
+    }
+    if (best < 0 || (on_body && std::sqrt(best_d2) > reach)) {
+      // The spine is inside the neck: without a body of its own, on the skin nearest it.
+      if (reference.rigid_parts[static_cast<std::size_t>(body)].name == "spine") {
+        best = -1;
+        best_d2 = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < nv; ++v) {
+          const int p = piece[v];
+          if (taken[v] || p < 0 || !skin_piece[static_cast<std::size_t>(p)]) continue;
+          const double d2 = (target.mesh.V.row(Eigen::Index(v)).transpose() - at).squaredNorm();
+          if (d2 < best_d2) best_d2 = d2, best = static_cast<int>(v);
+        }
+        if (best < 0) continue;
+      } else {
+        out.not_estimated.push_back(fmt::format("{}: the head has no {} where the other points put it",
+                                                fp.id.str(),
+                                                reference.rigid_parts[static_cast<std::size_t>(body)].name));
+        continue;
+      }
+    }
+    taken[static_cast<std::size_t>(best)] = 1;
+    const auto slot = static_cast<std::size_t>(feature_point_slot(fp.id));
+    target.feature_vertex[slot] = best;
+    FeaturePointEstimate e;
+    e.id = fp.id;
+    e.vertex = best;
+    e.snap = std::sqrt(best_d2);
+    e.uncertainty = e.snap + out.typical_residual;
+    target.feature_uncertainty[slot] = e.uncertainty;
+    out.estimated.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace fae
