@@ -17,6 +17,7 @@
 #include "fae/model/head.hpp"
 #include "fae/model/model_check.hpp"
 #include "fae/model/model_io.hpp"
+#include "fae/model/quad_head.hpp"
 #include "fae/model/semantics.hpp"
 #include "fae/model/xface_fdp.hpp"
 #include "testing.hpp"
@@ -357,6 +358,92 @@ TEST(ForeignHeadXface, AnXfaceFdpWithItsObjCalibrates) {
               1e-6 * f.height)
         << id.str();
   }
+}
+
+// A head of quads with texture seams, its eyeballs, teeth and tongue left out: the quad head (another
+// generator, mostly quads) written as OBJ with cylindrical texture coordinates, a seam down the
+// back (the faces across it take texture coordinates of their own, so the reader splits their
+// vertices: one position, two vertices), 35 of its feature points given as positions (in
+// millimetres of another origin) with placeholders. `fae semantics` derives 50 FAPs or more and
+// `fae model check` passes.
+TEST(ForeignHeadQuads, AQuadHeadWithTextureSeamsAndPlaceholdersDerivesAndChecks) {
+  const QuadHead head = build_quad_head();
+  ASSERT_EQ(head.problem, "");
+  const std::set<std::string> gone = {"eye_l",   "eye_r",       "iris_l",      "iris_r", "pupil_l",
+                                      "pupil_r", "teeth_upper", "teeth_lower", "tongue"};
+  const Eigen::Vector3d shift(120, -40, 300);
+  std::string obj = "# quads with a texture seam\n";
+  for (const auto& v : head.vertices)
+    obj += fmt::format("v {} {} {}\n", v.x() + shift.x(), v.y() + shift.y(), v.z() + shift.z());
+  // Texture coordinates per face corner: u from the angle about the vertical axis, v the height.
+  double lo = 1e30, hi = -1e30;
+  for (const auto& v : head.vertices) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
+  int vt = 0, seam_faces = 0;
+  std::string faces;
+  int group = -1;
+  for (std::size_t f = 0; f < head.faces.size(); ++f) {
+    if (gone.count(head.groups[static_cast<std::size_t>(head.face_group[f])])) continue;
+    if (head.face_group[f] != group) {
+      group = head.face_group[f];
+      faces += "g " + head.groups[static_cast<std::size_t>(group)] + "\n";
+    }
+    std::vector<double> u;
+    for (int v : head.faces[f]) {
+      const auto& p = head.vertices[static_cast<std::size_t>(v)];
+      u.push_back(std::atan2(p.x(), p.z()) / (2 * M_PI) + 0.5);
+    }
+    const bool across = *std::max_element(u.begin(), u.end()) - *std::min_element(u.begin(), u.end()) > 0.5;
+    seam_faces += across;
+    faces += "f";
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      const auto& p = head.vertices[static_cast<std::size_t>(head.faces[f][k])];
+      obj += fmt::format("vt {} {}\n", across && u[k] < 0.5 ? u[k] + 1 : u[k], (p.y() - lo) / (hi - lo));
+      faces += fmt::format(" {}/{}", head.faces[f][k] + 1, ++vt);
+    }
+    faces += "\n";
+  }
+  ASSERT_GT(seam_faces, 0);
+  testing::TempDir dir;
+  const auto mesh_file = dir.write("quads.obj", obj + faces);
+  std::string fp = "# positions, millimetres, another origin\n";
+  int given = 0;
+  for (const FeaturePointInfo& info : feature_points()) {
+    const int slot = feature_point_slot(info.id);
+    if (info.id.group == 3 && (info.id.index == 5 || info.id.index == 6)) continue;  // no eyeballs
+    if (info.id.group == 6 || (info.id.group == 9 && info.id.index >= 8 && info.id.index <= 11)) continue;
+    if (info.id.group == 10 && info.id.index <= 2) continue;  // placeholders below
+    const bool core = info.id.group == 8 || info.id == FeaturePointId{2, 1} ||
+                      info.id == FeaturePointId{9, 3} || info.id == FeaturePointId{3, 7} ||
+                      info.id == FeaturePointId{3, 8};
+    if (!core && slot % 2) continue;  // every other point
+    const Eigen::Vector3d p =
+        head.vertices[static_cast<std::size_t>(head.feature[static_cast<std::size_t>(slot)])] + shift;
+    fp += fmt::format("\"{}\": [{}, {}, {}]\n", info.id.str(), p.x(), p.y(), p.z());
+    ++given;
+  }
+  // Placeholders: two ear points on one place.
+  const Eigen::Vector3d ear = head.vertices[static_cast<std::size_t>(
+                                  head.feature[static_cast<std::size_t>(feature_point_slot({10, 5}))])] +
+                              shift;
+  fp += fmt::format("\"10.1\": [{}, {}, {}]\n\"10.2\": [{}, {}, {}]\n", ear.x(), ear.y(), ear.z(), ear.x(),
+                    ear.y(), ear.z());
+  EXPECT_GE(given, 30);
+  EXPECT_LE(given, 45);
+  const auto points = dir.write("quads_fp.yaml", fp);
+  const auto model = dir.path() / "quads.yaml";
+  const auto sem =
+      fae("semantics " + quoted(mesh_file) + " --feature-points " + quoted(points) + " -o " + quoted(model));
+  ASSERT_EQ(sem.code, 0) << sem.out;
+  EXPECT_TRUE(has(sem.out, "set aside 10.1")) << sem.out;
+  Diagnostics diag;
+  auto m = load_model(model, diag);
+  ASSERT_TRUE(m) << m.error().message;
+  EXPECT_GT(m->mesh.V.rows(), Eigen::Index(head.vertices.size()) / 2) << "the seam's vertices split";
+  int derived = 0;
+  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) derived += m->fap[static_cast<std::size_t>(n)].defined;
+  EXPECT_GE(derived, 50) << sem.out;
+  const auto check = fae("model check " + quoted(model));
+  EXPECT_EQ(check.code, 0) << check.out;
 }
 
 }  // namespace
