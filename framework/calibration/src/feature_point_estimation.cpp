@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fae/mesh/mesh_components.hpp"
+#include "fae/mesh/mesh_edges.hpp"
 
 namespace fae {
 namespace {
@@ -23,6 +24,17 @@ int body_of(const FaceModel& model, int v) {
   }
   return -1;
 }
+
+// The contours a point may be refined onto: 0 the eye's margin (the inner lids and the corners),
+// 1 the inner lip contour; -1 none. Each is measured by the distance between its ends.
+int contour_of(FeaturePointId id) {
+  if (id.group == 3 && (id.index <= 4 || id.index == 7 || id.index == 8 || id.index == 11 || id.index == 12))
+    return 0;
+  if (id.group == 2 && id.index >= 2 && id.index <= 9) return 1;
+  return -1;
+}
+constexpr FeaturePointId kContourEnds[2][2] = {{{3, 7}, {3, 11}}, {{2, 4}, {2, 5}}};
+constexpr double kContourReach = 0.25;  // of the contour's width
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -136,6 +148,15 @@ Expected<FeaturePointEstimation> estimate_feature_points(FaceModel& target, cons
     }
   const auto nv = static_cast<std::size_t>(target.mesh.V.rows());
   std::vector<char> taken(nv, 0);
+  // The vertices on the mesh's borders (its openings: eyes without eyeballs, a mouth cut open).
+  std::vector<int> border;
+  {
+    std::vector<char> on(nv, 0);
+    for (const auto& e : boundary_edges(target.mesh, mesh_edges(target.mesh)))
+      on[std::size_t(e[0])] = on[std::size_t(e[1])] = 1;
+    for (std::size_t v = 0; v < nv; ++v)
+      if (on[v]) border.push_back(static_cast<int>(v));
+  }
   for (const FeaturePointInfo& fp : feature_points())
     if (const int v = target.vertex_of(fp.id); v >= 0) taken[static_cast<std::size_t>(v)] = 1;
 
@@ -186,12 +207,36 @@ Expected<FeaturePointEstimation> estimate_feature_points(FaceModel& target, cons
         continue;
       }
     }
+    // Refined by the target's own geometry: a point of the eye's margin or the inner lip contour
+    // goes onto the border of the opening there, when the head has one (an eye without its
+    // eyeball, a mouth cut open) near enough: within a quarter of the eye's width or of the
+    // mouth's, as the warped reference has them.
+    std::string on;
+    if (const int contour = contour_of(fp.id); contour >= 0 && !border.empty()) {
+      const FeaturePointId(&ends)[2] = kContourEnds[contour];
+      const double width = (*warped.feature_point(ends[0]) - *warped.feature_point(ends[1])).norm();
+      int near = -1;
+      double near_d2 = std::pow(kContourReach * width, 2);
+      for (int v : border) {
+        if (taken[static_cast<std::size_t>(v)] ||
+            !skin_piece[static_cast<std::size_t>(piece[static_cast<std::size_t>(v)])])
+          continue;
+        const double d2 = (target.mesh.V.row(v).transpose() - at).squaredNorm();
+        if (d2 < near_d2) near_d2 = d2, near = v;
+      }
+      if (near >= 0) {
+        best = near;
+        best_d2 = near_d2;
+        on = contour == 0 ? "the eye opening's border" : "the mouth opening's border";
+      }
+    }
     taken[static_cast<std::size_t>(best)] = 1;
     const auto slot = static_cast<std::size_t>(feature_point_slot(fp.id));
     target.feature_vertex[slot] = best;
     FeaturePointEstimate e;
     e.id = fp.id;
     e.vertex = best;
+    e.refined_on = on;
     e.snap = std::sqrt(best_d2);
     e.uncertainty = e.snap + out.typical_residual;
     target.feature_uncertainty[slot] = e.uncertainty;

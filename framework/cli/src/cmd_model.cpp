@@ -105,7 +105,8 @@ Expected<void> settle_feature_points(FaceModel& model, const FeaturePointReading
         "residual {:.3g}):\n",
         est->scale, est->rotation_degrees, est->typical_residual);
   for (const auto& e : est->estimated)
-    fmt::print("estimated {} at vertex {} (uncertainty {:.3g})\n", e.id.str(), e.vertex, e.uncertainty);
+    fmt::print("estimated {} at vertex {} (uncertainty {:.3g}){}\n", e.id.str(), e.vertex, e.uncertainty,
+               e.refined_on.empty() ? "" : ", on " + e.refined_on);
   for (const auto& line : est->not_estimated) fmt::print("not estimated {}\n", line);
   return {};
 }

@@ -435,6 +435,8 @@ TEST(ForeignHeadQuads, AQuadHeadWithTextureSeamsAndPlaceholdersDerivesAndChecks)
       fae("semantics " + quoted(mesh_file) + " --feature-points " + quoted(points) + " -o " + quoted(model));
   ASSERT_EQ(sem.code, 0) << sem.out;
   EXPECT_TRUE(has(sem.out, "set aside 10.1")) << sem.out;
+  // The eye margin's points not given go onto the border of the eye opening (no eyeballs).
+  EXPECT_TRUE(has(sem.out, "on the eye opening's border")) << sem.out;
   Diagnostics diag;
   auto m = load_model(model, diag);
   ASSERT_TRUE(m) << m.error().message;

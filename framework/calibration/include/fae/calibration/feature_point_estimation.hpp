@@ -6,10 +6,11 @@
 // given ones finds the given points far from where the others put them; the reference is then
 // calibrated onto the points kept (the similarity, then the RBF warp: fae/calibration/calibration.hpp)
 // and each missing point is carried over to the nearest free vertex of the target where the
-// warped reference has it: on the skin for a point of the skin, on a body of the target's own
-// (an eyeball, the teeth, the tongue) for a point of such a body; a body the target does not have
-// leaves its points out (the FAPs of an eyeball or a tongue then do not apply; the pupils are the
-// eye openings' centres for the FAPU: FaceModel::fapu).
+// warped reference has it (a point of the eye's margin or of the inner lip contour onto the border
+// of the opening there, when the head has one within a quarter of the eye's or mouth's width): on the skin
+// for a point of the skin, on a body of the target's own (an eyeball, the teeth, the tongue) for a point of
+// such a body; a body the target does not have leaves its points out (the FAPs of an eyeball or a tongue then
+// do not apply; the pupils are the eye openings' centres for the FAPU: FaceModel::fapu).
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct FeaturePointEstimate {
   int vertex = -1;
   double uncertainty = 0;  // model units: see estimate_feature_points
   double snap = 0;         // distance from the warped reference point to the vertex taken
+  std::string refined_on;  // "the eye opening's border", ...: where the target's geometry put it
 };
 
 struct FeaturePointEstimation {
