@@ -40,7 +40,7 @@ struct DecodeOptions {
   std::string output_dir = "fae-out";
   std::string weighting;  // for every FAP; empty: the model's, else fae_bounds
   std::vector<std::string> fits{"symmetry"};
-  bool obj = true, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
+  bool obj = false, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
   std::string view = "front";
   int width = 480, height = 480;
   std::int64_t max_frames = 0;  // 0: all

@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
          "Fill-in plugins in order, ID or ID:ARG, comma-separated (fit_table:FILE or fit_table:NAME, "
          "symmetry; none: no fill-in)")
       ->capture_default_str();
-  dec->add_flag("!--no-obj", decode.obj, "No OBJ per frame");
+  dec->add_flag("--obj,!--no-obj", decode.obj,
+                "Also write an OBJ per frame (obj/; off by default: 184 MB for the built-in 10 s sequence)");
   dec->add_flag("!--no-gltf", decode.gltf, "No glTF animation");
   dec->add_flag("!--gltf-json", decode.glb, "Write animation.gltf + .bin instead of animation.glb");
   dec->add_flag("!--no-png", decode.png, "No PNG per frame");

@@ -69,7 +69,7 @@ TEST(CalibrationCli, CalibrateWritesAModelThatChecksAndDecodes) {
                     "/texture.png --width 64 --height 64 -o " + dir + "/front.png");
   EXPECT_EQ(render.code, 0) << render.out;
   auto decode = fae("decode --model " + dir +
-                    "/model.yaml --frames 2 --no-png --no-sheet --no-mp4 --no-gltf -o " + dir + "/dec");
+                    "/model.yaml --frames 2 --obj --no-png --no-sheet --no-mp4 --no-gltf -o " + dir + "/dec");
   EXPECT_EQ(decode.code, 0) << decode.out;
   EXPECT_TRUE(std::filesystem::exists(tmp.path() / "out" / "dec" / "obj"));
 }

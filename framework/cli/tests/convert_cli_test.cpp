@@ -112,7 +112,8 @@ TEST(CliConvert, DecodeOfAnFbaGivesTheFramesOfItsFap) {
   const std::string fap = (testing::corpus_dir() / "fap" / "vreng-anger.fap").string();
   const std::string fba = (tmp.path() / "anger.fba").string();
   ASSERT_EQ(fae("-q convert " + fap + " -o " + fba + " --fap-quant 0").code, 0);
-  const std::string common = " --model builtin:2000 --frames 4 --no-png --no-mp4 --no-sheet --no-gltf -q -o ";
+  const std::string common =
+      " --model builtin:2000 --frames 4 --obj --no-png --no-mp4 --no-sheet --no-gltf -q -o ";
   auto a = fae("decode --fap " + fap + common + (tmp.path() / "a").string());
   ASSERT_EQ(a.code, 0) << a.out;
   auto b = fae("decode --fap " + fba + common + (tmp.path() / "b").string());
@@ -136,7 +137,8 @@ TEST(CliConvert, DecodeOfAnFbaAnimatesTheValuesItCarries) {
   const std::string fba = (tmp.path() / "anger.fba").string(), back = (tmp.path() / "back.fap").string();
   ASSERT_EQ(fae("-q convert " + fap + " -o " + fba).code, 0);
   ASSERT_EQ(fae("-q convert " + fba + " -o " + back).code, 0);
-  const std::string common = " --model builtin:2000 --frames 6 --no-png --no-mp4 --no-sheet --no-gltf -q -o ";
+  const std::string common =
+      " --model builtin:2000 --frames 6 --obj --no-png --no-mp4 --no-sheet --no-gltf -q -o ";
   for (const auto& [in, dir] : {std::pair{fap, "a"}, std::pair{fba, "b"}, std::pair{back, "c"}}) {
     auto run = fae("decode --fap " + in + common + (tmp.path() / dir).string());
     ASSERT_EQ(run.code, 0) << run.out;

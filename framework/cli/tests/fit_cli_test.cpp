@@ -126,7 +126,7 @@ TEST(FitCli, DecodeAnimatesWithTheValuesTheTableComputes) {
                                                  "0 60 0.5 40 120\n" + mask({3, 4, 51, 52}) +
                                                  "1 -100 0 10 30\n" + mask({3, 4, 51, 52}) + "2 0 7 10 30\n");
   auto decode = [&](const std::filesystem::path& in, const std::string& fit, const std::string& out) {
-    const std::string quiet = " --model builtin:2000 --no-gltf --no-png --no-sheet --no-mp4 --quiet";
+    const std::string quiet = " --model builtin:2000 --obj --no-gltf --no-png --no-sheet --no-mp4 --quiet";
     auto r =
         fae("decode --fap " + in.string() + " --fit " + fit + " -o " + (dir.path() / out).string() + quiet);
     EXPECT_EQ(r.code, 0) << r.out;
