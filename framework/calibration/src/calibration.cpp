@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "calibration_field.hpp"
 #include "fae/calibration/rbf_interpolation.hpp"
@@ -48,9 +49,7 @@ std::string kernel_list(const CalibrationOptions& o) {
 
 }  // namespace
 
-double Similarity::degrees() const {
-  return Eigen::AngleAxisd(rotation).angle() * 180.0 / 3.14159265358979323846;
-}
+double Similarity::degrees() const { return Eigen::AngleAxisd(rotation).angle() * 180.0 / std::numbers::pi; }
 
 Similarity fit_similarity(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to) {
   Similarity out;
@@ -200,8 +199,7 @@ int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) 
     const bool holds_pupil = std::any_of(ball.vertices.begin(), ball.vertices.end(),
                                          [&](int v) { return v == left || v == right; });
     if (!ball.rigid || !holds_pupil) continue;
-    // Its radius before and after (a ball scaled with the head, or with its eye: the clearance
-    // scales with it).
+    // Its radius before and after (a ball scaled with the head: the clearance scales with it).
     const double r0 = body_radius(mesh, ball);
     const double r = body_radius(reshaped.mesh, reshaped.rigid_parts[i]);
     if (!(r0 > 0) || !(r > 0)) continue;
@@ -225,13 +223,11 @@ int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped) 
   return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
 
-FaceModel transformed(const FaceModel& model, double scale, const Eigen::Matrix3d& rotation,
-                      const Eigen::Vector3d& translation) {
+FaceModel transformed(const FaceModel& model, const Similarity& map) {
   FaceModel out = model;
-  const Eigen::Matrix3d a = scale * rotation;
-  auto map = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return a * p + translation; };
-  out.mesh.V = (model.mesh.V * a.transpose()).rowwise() + translation.transpose();
-  if (model.mesh.N.rows() == model.mesh.V.rows()) out.mesh.N = model.mesh.N * rotation.transpose();
+  const Eigen::Matrix3d a = map.scale * map.rotation;
+  out.mesh.V = (model.mesh.V * a.transpose()).rowwise() + map.translation.transpose();
+  if (model.mesh.N.rows() == model.mesh.V.rows()) out.mesh.N = model.mesh.N * map.rotation.transpose();
   for (RigidPart& part : out.rigid_parts) part.pivot = map(part.pivot);
   for (FapSemantics& s : out.fap) {
     auto px = s.params.find("pivot_x"), py = s.params.find("pivot_y"), pz = s.params.find("pivot_z");
@@ -242,7 +238,7 @@ FaceModel transformed(const FaceModel& model, double scale, const Eigen::Matrix3
       pz->second = p.z();
     }
     for (const char* length : {"radius", "pupil_radius"})
-      if (auto it = s.params.find(length); it != s.params.end()) it->second *= scale;
+      if (auto it = s.params.find(length); it != s.params.end()) it->second *= map.scale;
   }
   return out;
 }
@@ -263,14 +259,8 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
     y.row(i) = p.position.transpose();
   }
   // The similarity first, on the whole model: the field then only reshapes.
-  {
-    const Similarity t = fit_similarity(x, y);
-    report.scale = t.scale;
-    report.rotation = t.rotation;
-    report.translation = t.translation;
-    report.rotation_degrees = t.degrees();
-  }
-  const FaceModel model = transformed(given, report.scale, report.rotation, report.translation);
+  report.similarity = fit_similarity(x, y);
+  const FaceModel model = transformed(given, report.similarity);
   const double height = head_height(model.mesh);
   report.head_height = height;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -305,11 +295,11 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
   if (!field) return field.error().with_context(context);
   report.levels = field->levels();
   report.notes = early_notes;
-  if (report.rotation_degrees > 1)
+  if (report.similarity.degrees() > 1)
     report.notes.push_back(fmt::format(
         "the FDP is turned by {:.3g} degrees from the model: the calibrated model is in the FDP's frame, "
         "whose axes the FAPs then move along (y up, z toward the viewer)",
-        report.rotation_degrees));
+        report.similarity.degrees()));
   report.notes.insert(report.notes.end(), field->notes.begin(), field->notes.end());
 
   // Every vertex, then the pivots.
@@ -348,12 +338,12 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
       }
     }
     // One translation: the displacement of the point it holds, or the field's at its pivot. A
-    // part holding several is also scaled about their centroid by the ratio of their spreads (the
-    // teeth of a face whose teeth are not in the proportion of the whole), within kBodyScaleRange
-    // of the similarity's; their displacements may still differ beyond that (a tongue of another
-    // shape): they cannot all be met.
+    // part holding several also takes their own similarity about their centroid (the teeth of a
+    // face whose teeth are not in the proportion of the whole), within kBodyScaleRange and
+    // kBodyTurnDegrees of the global one; their displacements may still differ beyond that (a
+    // tongue of another shape): they cannot all be met.
     Eigen::Vector3d t = Eigen::Vector3d::Zero(), centre = part.pivot;
-    Eigen::Matrix3d own = Eigen::Matrix3d::Identity();  // scale and turn about `centre`
+    Similarity body;  // its own scale and turn about `centre` (no translation)
     std::string how;
     if (anchors.empty()) {
       auto dp = displacement_at(part.pivot);
@@ -378,7 +368,7 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
             b.row(Eigen::Index(i)) = (to[i] - ct).transpose();
           fit = fit_similarity(a, b);
         }
-        if (fit.scale == 1 && fit.rotation.isIdentity()) {
+        if (fit.scale == 1 && fit.rotation.isIdentity()) {  // two points, or more on one line
           const Eigen::Vector3d u = from[1] - from[0], w = to[1] - to[0];
           if (u.norm() > 0 && w.norm() > 0) {
             fit.scale = w.norm() / u.norm();
@@ -388,7 +378,7 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
         const bool plausible = fit.scale >= 1 / kBodyScaleRange && fit.scale <= kBodyScaleRange &&
                                fit.degrees() <= kBodyTurnDegrees;
         if (plausible)
-          own = fit.scale * fit.rotation;
+          body = {fit.scale, fit.rotation, Eigen::Vector3d::Zero()};
         else
           report.notes.push_back(
               fmt::format("rigid part {}: the points it holds ({}) would scale it by {:.3g} and turn it by "
@@ -399,15 +389,12 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
       }
       double spread = 0;
       for (std::size_t i = 0; i < anchors.size(); ++i)
-        spread = std::max(spread, (to[i] - (ct + own * (from[i] - cf))).norm());
+        spread = std::max(spread, (to[i] - (ct + body(from[i] - cf))).norm());
       how = anchors.size() == 1
                 ? "translated by the displacement of " + anchors[0]
                 : fmt::format(
                       "scaled by {:.4g}, turned by {:.3g} degrees and translated onto the centroid of {}",
-                      std::cbrt(own.determinant()),
-                      Eigen::AngleAxisd(own / std::cbrt(own.determinant())).angle() * 180 /
-                          3.14159265358979323846,
-                      fmt::join(anchors, ", "));
+                      body.scale, body.degrees(), fmt::join(anchors, ", "));
       if (spread > options.tolerance * height) {
         for (const auto& id : anchors) rigid_inexact.push_back(id);
         report.notes.push_back(
@@ -417,10 +404,11 @@ Expected<Calibration> calibrate(const FaceModel& given, const Fdp& fdp, const Ca
                         part.name, fmt::join(anchors, ", "), spread));
       }
     }
-    auto place = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return centre + t + own * (p - centre); };
+    auto place = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return centre + t + body(p - centre); };
     for (int v : part.vertices) m.mesh.V.row(v) = place(model.mesh.V.row(v).transpose()).transpose();
     part.pivot = place(part.pivot);
-    report.body_maps.push_back(own * report.scale * report.rotation);
+    report.body_maps.push_back(body.scale * body.rotation * report.similarity.scale *
+                               report.similarity.rotation);
     report.rigid.push_back(fmt::format("{}: {}, {} vertices", part.name, how, part.vertices.size()));
   }
   // Pivots kept in FAP parameters (the jaw's).

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "fae/mesh/mesh_components.hpp"
 #include "fae/mesh/mesh_edges.hpp"
@@ -15,15 +17,6 @@ namespace {
 using Matrix = Eigen::MatrixXd;
 
 bool is_eye_point(FeaturePointId id) { return id.group == 3 && id.index != 5 && id.index != 6; }
-
-// The body of `model` (index into rigid_parts) holding vertex v, or -1 (the skin).
-int body_of(const FaceModel& model, int v) {
-  for (std::size_t i = 0; i < model.rigid_parts.size(); ++i) {
-    const auto& vs = model.rigid_parts[i].vertices;
-    if (std::find(vs.begin(), vs.end(), v) != vs.end()) return static_cast<int>(i);
-  }
-  return -1;
-}
 
 // The contours a point may be refined onto: 0 the eye's margin (the inner lids and the corners),
 // 1 the inner lip contour; -1 none. Each is measured by the distance between its ends.
@@ -64,6 +57,12 @@ Expected<FeaturePointEstimation> estimate_feature_points(FaceModel& target, cons
   if (!(reference_height > 0))
     return make_error(ErrorCode::invalid_model,
                       "estimating feature points: the reference head has no height");
+
+  // The body (index into rigid_parts) of each reference vertex; -1: the skin.
+  std::vector<int> reference_body(static_cast<std::size_t>(reference.mesh.V.rows()), -1);
+  for (std::size_t i = 0; i < reference.rigid_parts.size(); ++i)
+    for (int v : reference.rigid_parts[i].vertices)
+      reference_body[static_cast<std::size_t>(v)] = static_cast<int>(i);
 
   // The given points the reference also has.
   std::vector<FeaturePointId> given;
@@ -131,100 +130,79 @@ Expected<FeaturePointEstimation> estimate_feature_points(FaceModel& target, cons
   auto calibrated = calibrate(reference, fdp, co);
   if (!calibrated) return calibrated.error().with_context("estimating the missing feature points");
   const FaceModel& warped = calibrated->model;
-  const Similarity placed =
-      fit_similarity(rows(given, reference, given.size()), rows(given, target, given.size()));
-  out.scale = placed.scale;
-  out.rotation_degrees = placed.degrees();
+  out.placed = fit_similarity(rows(given, reference, given.size()), rows(given, target, given.size()));
 
   // Where each kind of point may go: skin points on the pieces holding given skin points, body
-  // points on the other pieces.
+  // points on the other pieces; contour points onto the mesh's borders (its openings: eyes
+  // without eyeballs, a mouth cut open).
   const MeshComponents pieces = connected_components(target.mesh);
   const auto& piece = pieces.vertex_component;
   std::vector<char> skin_piece(static_cast<std::size_t>(std::max(pieces.count, 0)), 0);
   for (FeaturePointId id : given)
-    if (body_of(reference, reference.vertex_of(id)) < 0) {
+    if (reference_body[static_cast<std::size_t>(reference.vertex_of(id))] < 0) {
       const int p = piece[static_cast<std::size_t>(target.vertex_of(id))];
       if (p >= 0) skin_piece[static_cast<std::size_t>(p)] = 1;
     }
   const auto nv = static_cast<std::size_t>(target.mesh.V.rows());
-  std::vector<char> taken(nv, 0);
-  // The vertices on the mesh's borders (its openings: eyes without eyeballs, a mouth cut open).
-  std::vector<int> border;
-  {
-    std::vector<char> on(nv, 0);
-    for (const auto& e : boundary_edges(target.mesh, mesh_edges(target.mesh)))
-      on[std::size_t(e[0])] = on[std::size_t(e[1])] = 1;
-    for (std::size_t v = 0; v < nv; ++v)
-      if (on[v]) border.push_back(static_cast<int>(v));
-  }
+  auto on_skin = [&](std::size_t v) {
+    return piece[v] >= 0 && skin_piece[static_cast<std::size_t>(piece[v])];
+  };
+  std::vector<char> taken(nv, 0), border(nv, 0);
+  for (const auto& e : boundary_edges(target.mesh, mesh_edges(target.mesh)))
+    border[std::size_t(e[0])] = border[std::size_t(e[1])] = 1;
   for (const FeaturePointInfo& fp : feature_points())
     if (const int v = target.vertex_of(fp.id); v >= 0) taken[static_cast<std::size_t>(v)] = 1;
+  // The free vertex nearest `at` of those `allowed` takes, and its squared distance (-1: none).
+  auto nearest = [&](const Eigen::Vector3d& at, auto allowed) {
+    std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (taken[v] || piece[v] < 0 || !allowed(v)) continue;
+      const double d2 = (target.mesh.V.row(Eigen::Index(v)).transpose() - at).squaredNorm();
+      if (d2 < best.second) best = {static_cast<int>(v), d2};
+    }
+    return best;
+  };
+  // Each reference body's size about its own centroid, as warped (a body's pivot may lie far
+  // off it: the lower teeth turn about the jaw's joint).
+  std::vector<double> body_size;
+  for (RigidPart b : warped.rigid_parts) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int v : b.vertices) centroid += warped.mesh.V.row(v).transpose();
+    b.pivot = centroid / double(std::max<std::size_t>(1, b.vertices.size()));
+    body_size.push_back(std::max(body_radius(warped.mesh, b), 1e-12));
+  }
 
   for (const FeaturePointInfo& fp : feature_points()) {
     if (target.vertex_of(fp.id) >= 0) continue;
     const int rv = reference.vertex_of(fp.id);
     if (rv < 0) continue;
     const Eigen::Vector3d at = warped.mesh.V.row(rv).transpose();
-    const int body = body_of(reference, rv);
-    // A body's point must lie on a body of the target near where the reference's is: within
-    // the reference body's radius (as warped) of the point.
-    const bool on_body = body >= 0;
-    double reach = std::numeric_limits<double>::infinity();
-    if (on_body) {
-      // Its size about its own centroid (a body's pivot may lie far off it: the lower teeth turn
-      // about the jaw's joint).
-      RigidPart b = warped.rigid_parts[static_cast<std::size_t>(body)];
-      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-      for (int v : b.vertices) centroid += warped.mesh.V.row(v).transpose();
-      b.pivot = centroid / double(std::max<std::size_t>(1, b.vertices.size()));
-      reach = std::max(body_radius(warped.mesh, b), 1e-12);
-    }
-    int best = -1;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    for (std::size_t v = 0; v < nv; ++v) {
-      const int p = piece[v];
-      if (taken[v] || p < 0) continue;
-      if (skin_piece[static_cast<std::size_t>(p)] == on_body) continue;
-      const double d2 = (target.mesh.V.row(Eigen::Index(v)).transpose() - at).squaredNorm();
-      if (d2 < best_d2) best_d2 = d2, best = static_cast<int>(v);
-    }
-    if (best < 0 || (on_body && std::sqrt(best_d2) > reach)) {
-      // The spine is inside the neck: without a body of its own, on the skin nearest it.
-      if (reference.rigid_parts[static_cast<std::size_t>(body)].name == "spine") {
-        best = -1;
-        best_d2 = std::numeric_limits<double>::infinity();
-        for (std::size_t v = 0; v < nv; ++v) {
-          const int p = piece[v];
-          if (taken[v] || p < 0 || !skin_piece[static_cast<std::size_t>(p)]) continue;
-          const double d2 = (target.mesh.V.row(Eigen::Index(v)).transpose() - at).squaredNorm();
-          if (d2 < best_d2) best_d2 = d2, best = static_cast<int>(v);
-        }
-        if (best < 0) continue;
-      } else {
-        out.not_estimated.push_back(fmt::format("{}: the head has no {} where the other points put it",
-                                                fp.id.str(),
-                                                reference.rigid_parts[static_cast<std::size_t>(body)].name));
+    const int body = reference_body[static_cast<std::size_t>(rv)];
+    // A body's point must lie on a body of the target near where the reference's is: within the
+    // reference body's size of the point.
+    auto [best, best_d2] =
+        body < 0 ? nearest(at, on_skin) : nearest(at, [&](std::size_t v) { return !on_skin(v); });
+    if (body >= 0 && (best < 0 || std::sqrt(best_d2) > body_size[static_cast<std::size_t>(body)])) {
+      const std::string& name = reference.rigid_parts[static_cast<std::size_t>(body)].name;
+      if (name != "spine") {
+        out.not_estimated.push_back(
+            fmt::format("{}: the head has no {} where the other points put it", fp.id.str(), name));
         continue;
       }
+      // The spine is inside the neck: without a body of its own, on the skin nearest it.
+      std::tie(best, best_d2) = nearest(at, on_skin);
     }
+    if (best < 0) continue;
     // Refined by the target's own geometry: a point of the eye's margin or the inner lip contour
     // goes onto the border of the opening there, when the head has one (an eye without its
     // eyeball, a mouth cut open) near enough: within a quarter of the eye's width or of the
     // mouth's, as the warped reference has them.
     std::string on;
-    if (const int contour = contour_of(fp.id); contour >= 0 && !border.empty()) {
+    if (const int contour = contour_of(fp.id); contour >= 0) {
       const FeaturePointId(&ends)[2] = kContourEnds[contour];
       const double width = (*warped.feature_point(ends[0]) - *warped.feature_point(ends[1])).norm();
-      int near = -1;
-      double near_d2 = std::pow(kContourReach * width, 2);
-      for (int v : border) {
-        if (taken[static_cast<std::size_t>(v)] ||
-            !skin_piece[static_cast<std::size_t>(piece[static_cast<std::size_t>(v)])])
-          continue;
-        const double d2 = (target.mesh.V.row(v).transpose() - at).squaredNorm();
-        if (d2 < near_d2) near_d2 = d2, near = v;
-      }
-      if (near >= 0) {
+      const auto [near, near_d2] = nearest(at, [&](std::size_t v) { return border[v] && on_skin(v); });
+      if (near >= 0 && near_d2 <= std::pow(kContourReach * width, 2)) {
         best = near;
         best_d2 = near_d2;
         on = contour == 0 ? "the eye opening's border" : "the mouth opening's border";

@@ -347,8 +347,8 @@ TEST(Calibration, RigidPartsStayRigidAndTheirPivotsFollow) {
     ASSERT_TRUE(r) << r.error().message;
     const double h = head_height(head().mesh);
     // Each body: the report's similarity and its own scale, then one translation of its own.
-    EXPECT_GT(r->report.scale, 0.5);
-    EXPECT_LT(r->report.scale, 2.0);
+    EXPECT_GT(r->report.similarity.scale, 0.5);
+    EXPECT_LT(r->report.similarity.scale, 2.0);
     ASSERT_EQ(r->report.body_maps.size(), head().rigid_parts.size());
     for (std::size_t i = 0; i < head().rigid_parts.size(); ++i) {
       const RigidPart& before = head().rigid_parts[i];
@@ -397,7 +397,7 @@ TEST(Calibration, AnyScalePlacementAndOrientationGiveTheSameShapeUpToTheSimilari
   const Fdp& base = target("broad");
   auto at_one = calibrate(head(), base, options());
   ASSERT_TRUE(at_one) << at_one.error().message;
-  EXPECT_NEAR(at_one->report.rotation_degrees, 0, 2);
+  EXPECT_NEAR(at_one->report.similarity.degrees(), 0, 2);
   const double h = head_height(at_one->model.mesh);
   struct Case {
     double scale;
@@ -418,8 +418,9 @@ TEST(Calibration, AnyScalePlacementAndOrientationGiveTheSameShapeUpToTheSimilari
     ASSERT_TRUE(r) << r.error().message;
     const std::string what = fmt::format("scale {} turned {} degrees", c.scale, c.degrees);
     EXPECT_LE(r->report.max_miss, 1e-6) << what;
-    EXPECT_NEAR(r->report.scale, c.scale * at_one->report.scale, 1e-3 * c.scale) << what;
-    EXPECT_NEAR(r->report.rotation_degrees, c.degrees, 2) << what;
+    EXPECT_NEAR(r->report.similarity.scale, c.scale * at_one->report.similarity.scale, 1e-3 * c.scale)
+        << what;
+    EXPECT_NEAR(r->report.similarity.degrees(), c.degrees, 2) << what;
     // Every vertex, the bodies' too, where the scale-1 calibration puts it, mapped.
     double worst = 0;
     for (Eigen::Index v = 0; v < head().mesh.V.rows(); ++v)

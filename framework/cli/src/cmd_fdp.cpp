@@ -146,12 +146,13 @@ std::string describe(const CalibrationReport& r) {
       "calibrated to {} feature points: {} level{}, largest miss {:.3g} head heights, {} faces turned over\n",
       r.points, r.levels, r.levels == 1 ? "" : "s", r.max_miss, r.inverted_faces);
   {
-    const Eigen::AngleAxisd turn(r.rotation);
+    const Similarity& s = r.similarity;
+    const Eigen::AngleAxisd turn(s.rotation);
     out += fmt::format(
         "similarity: scale {:.6g}, rotation {:.4g} degrees about ({:.3f}, {:.3f}, {:.3f}), translation "
         "({:.6g}, {:.6g}, {:.6g})\n",
-        r.scale, r.rotation_degrees, turn.axis().x(), turn.axis().y(), turn.axis().z(), r.translation.x(),
-        r.translation.y(), r.translation.z());
+        s.scale, s.degrees(), turn.axis().x(), turn.axis().y(), turn.axis().z(), s.translation.x(),
+        s.translation.y(), s.translation.z());
   }
   out += fmt::format("FAPU before: ES0 {:.4g}, ENS0 {:.4g}, MNS0 {:.4g}, MW0 {:.4g}, IRISD0 {:.4g}\n",
                      r.fapu_before.es0, r.fapu_before.ens0, r.fapu_before.mns0, r.fapu_before.mw0,

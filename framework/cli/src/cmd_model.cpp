@@ -103,7 +103,7 @@ Expected<void> settle_feature_points(FaceModel& model, const FeaturePointReading
     fmt::print(
         "estimated from the built-in head (similarity scale {:.4g}, turned {:.3g} degrees; typical "
         "residual {:.3g}):\n",
-        est->scale, est->rotation_degrees, est->typical_residual);
+        est->placed.scale, est->placed.degrees(), est->typical_residual);
   for (const auto& e : est->estimated)
     fmt::print("estimated {} at vertex {} (uncertainty {:.3g}){}\n", e.id.str(), e.vertex, e.uncertainty,
                e.refined_on.empty() ? "" : ", on " + e.refined_on);

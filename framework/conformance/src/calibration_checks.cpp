@@ -286,7 +286,7 @@ Expected<void> Runner::calibration_subsets(const ConformanceCase& c) {
 Expected<void> Runner::calibration_inversion(const ConformanceCase& c) {
   return each_calibration(
       c, false, [&](const std::string& subject, const FaceModel& model, const Fdp&, const Calibration& r) {
-        const int turned = inverted(model, r.model.mesh, r.report.rotation);
+        const int turned = inverted(model, r.model.mesh, r.report.similarity.rotation);
         line(c, subject, turned == 0,
              fmt::format("{} faces turned over of {} (expected none); {} vertices moved to turn faces back",
                          turned, model.mesh.F.rows(), r.report.untangled));
@@ -326,7 +326,7 @@ Expected<void> Runner::calibration_distortion(const ConformanceCase& c) {
           continue;
         }
         const Distortion d = distortion(model.mesh, r->model.mesh);
-        const int turned = inverted(model, r->model.mesh, r->report.rotation);
+        const int turned = inverted(model, r->model.mesh, r->report.similarity.rotation);
         line(c, subject, r->report.max_miss <= 1e-6,
              fmt::format(
                  "edge strain median {:.4f} p95 {:.4f} max {:.3f}; angle change p95 {:.2f} max {:.1f} deg; "
@@ -350,13 +350,13 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
           ++parts;
           // The report's similarity and the body's own scale, then one translation: every vertex
           // moved as the first one.
-          const Eigen::Matrix3d a = i < r.report.body_maps.size()
-                                        ? r.report.body_maps[i]
-                                        : Eigen::Matrix3d(r.report.scale * r.report.rotation);
+          const Similarity& s = r.report.similarity;
+          const Eigen::Matrix3d a =
+              i < r.report.body_maps.size() ? r.report.body_maps[i] : Eigen::Matrix3d(s.scale * s.rotation);
           auto placed = [&](int v) -> Eigen::Vector3d { return a * model.mesh.V.row(v).transpose(); };
           const int v0 = part.vertices.front();
           const Eigen::Vector3d t = r.model.mesh.V.row(v0).transpose() - placed(v0);
-          largest = std::max(largest, (t - r.report.translation).norm());
+          largest = std::max(largest, (t - r.report.similarity.translation).norm());
           for (int v : part.vertices)
             worst = std::max(worst, (r.model.mesh.V.row(v).transpose() - placed(v) - t).norm() / h);
         }
@@ -364,7 +364,7 @@ Expected<void> Runner::calibration_rigid(const ConformanceCase& c) {
              fmt::format("{} bodies (eyeballs, teeth, tongue, ...) each moved by the similarity (scale "
                          "{:.4g}) and one of its own (largest translation beyond the similarity's "
                          "{:.3g}): largest departure {:.3g} head heights (at most {:.3g})",
-                         parts, r.report.scale, largest, worst, tol));
+                         parts, r.report.similarity.scale, largest, worst, tol));
       });
 }
 

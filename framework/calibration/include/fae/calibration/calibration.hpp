@@ -46,14 +46,22 @@ struct CalibrationOptions {
   double tolerance = 1e-6;
 };
 
-struct CalibrationReport {
-  // The similarity from the model's feature points to the FDP's, applied to the whole model first:
-  // p -> scale * rotation * p + translation (identity rotation and scale 1 with fewer than 3 points
-  // or points on one line: then a translation).
+// A similarity p -> scale * rotation * p + translation.
+struct Similarity {
   double scale = 1;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  double rotation_degrees = 0;     // the rotation's angle
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return scale * (rotation * p) + translation; }
+  double degrees() const;  // the rotation's angle
+};
+// The least-squares similarity taking the rows of `from` to those of `to` (Umeyama); a
+// translation when there are fewer than 3 points, they lie on one line, or the fit is degenerate.
+Similarity fit_similarity(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to);
+
+struct CalibrationReport {
+  // The similarity from the model's feature points to the FDP's, applied to the whole model first:
+  // fit_similarity's (a translation with fewer than 3 points or points on one line).
+  Similarity similarity;
   double head_height = 0;          // of the model after the similarity (the FDP's units)
   int points = 0;                  // transmitted feature points used
   int levels = 0;                  // levels of the geometry fit
@@ -93,8 +101,8 @@ struct Untangled {
 Untangled untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 
 // Keeps the skin off the eyeballs (the bodies holding the pupils, 3.5 and 3.6, as the eyeball FAPs
-// turn them): the warp moves an eyeball as a whole (translated, scaled with its eye) and the
-// lids around it as the field goes, which can take them into the ball. A free skin vertex (not a
+// turn them): the warp moves an eyeball as a whole (with the similarity, then translated) and
+// the lids around it as the field goes, which can take them into the ball. A free skin vertex (not a
 // transmitted feature point) outside a ball before the warp and nearer its centre than
 // r + min(k c, r / 10) after it (r the ball's radius after, the median distance of its vertices
 // from its pivot; k its scale, r over the radius before; c the vertex's clearance before) goes
@@ -105,23 +113,10 @@ Untangled untangle(const FaceModel& model, const Fdp& fdp, Mesh& reshaped);
 // its tests.
 int clear_eyeballs(const FaceModel& model, const Fdp& fdp, FaceModel& reshaped);
 
-// A similarity p -> scale * rotation * p + translation.
-struct Similarity {
-  double scale = 1;
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return scale * (rotation * p) + translation; }
-  double degrees() const;  // the rotation's angle
-};
-// The least-squares similarity taking the rows of `from` to those of `to` (Umeyama); a
-// translation when there are fewer than 3 points, they lie on one line, or the fit is degenerate.
-Similarity fit_similarity(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to);
-
-// The model under p -> scale * rotation * p + translation: every vertex, the bodies' pivots,
-// pivots and lengths kept in FAP parameters (pivot_x/y/z; radius, pupil_radius scaled). Its
-// shape, bodies included, is unchanged up to the similarity.
-FaceModel transformed(const FaceModel& model, double scale, const Eigen::Matrix3d& rotation,
-                      const Eigen::Vector3d& translation);
+// The model under the similarity: every vertex, the bodies' pivots, pivots and lengths kept in FAP
+// parameters (pivot_x/y/z; radius, pupil_radius scaled). Its shape, bodies included, is unchanged
+// up to the similarity.
+FaceModel transformed(const FaceModel& model, const Similarity& similarity);
 
 struct Calibration {
   FaceModel model;  // the reshaped model: new positions, pivots, UVs; same topology and semantics

@@ -33,9 +33,8 @@ struct FeaturePointEstimation {
   std::vector<FeaturePointEstimate> estimated;
   std::vector<std::string> not_estimated;  // one line each: a point of a body the head does not have
   int kept = 0;                            // given points used
-  double scale = 1;                        // of the similarity from the reference onto the target
-  double rotation_degrees = 0;
-  double typical_residual = 0;  // median distance of a given point from where the others put it
+  Similarity placed;                       // of the reference's points onto the target's kept
+  double typical_residual = 0;             // median distance of a given point from where the others put it
 };
 
 struct EstimationOptions {
