@@ -230,12 +230,7 @@ Expected<Fdp> fdp_from_xface(const XfaceFdp& xface, const Mesh& mesh, std::vecto
   Fdp fdp;
   fdp.source = xface.source;
   fdp.directory = xface.directory;
-  for (const XfacePoint& p : xface.points)
-    if (p.vertex >= mesh.V.rows())
-      return make_error(ErrorCode::parse,
-                        fmt::format("{}:{}: feature point {}: index {} is past the mesh (it has {} vertices; "
-                                    "indices are 0-based)",
-                                    xface.source, p.line, p.id.str(), p.vertex, mesh.V.rows()));
+  if (auto r = check_xface_indices(xface, mesh.V.rows()); !r) return r.error();
   for (const XfacePoint& p : xface.points) {
     std::vector<std::string> sharing;
     for (const XfacePoint& q : xface.points)

@@ -195,16 +195,10 @@ Expected<void> read_xface_points(FaceModel& model, const std::filesystem::path& 
                                  bool strict, FeaturePointReading& reading) {
   auto x = read_xface_fdp(file);
   if (!x) return x.error();
+  if (auto r = check_xface_indices(*x, model.mesh.V.rows()); !r) return r.error();
   std::vector<ReadPoint> read;
-  for (const XfacePoint& p : x->points) {
-    const std::string at = fmt::format("{}:{}", file.string(), p.line);
-    if (p.vertex >= model.mesh.V.rows())
-      return make_error(ErrorCode::parse,
-                        fmt::format("{}: feature point {}: index {} is past the mesh (it has {} vertices; "
-                                    "indices are 0-based)",
-                                    at, p.id.str(), p.vertex, model.mesh.V.rows()));
-    read.push_back({p.id, p.vertex, p.line, at});
-  }
+  for (const XfacePoint& p : x->points)
+    read.push_back({p.id, p.vertex, p.line, fmt::format("{}:{}", file.string(), p.line)});
   return place_feature_points(model, read, !strict, diag, &reading);
 }
 

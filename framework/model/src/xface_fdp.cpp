@@ -123,6 +123,16 @@ Expected<XfaceFdp> parse_xface_fdp(std::string_view text, const std::string& sou
   return out;
 }
 
+Expected<void> check_xface_indices(const XfaceFdp& fdp, long long vertex_count) {
+  for (const XfacePoint& p : fdp.points)
+    if (p.vertex >= vertex_count)
+      return make_error(ErrorCode::parse,
+                        fmt::format("{}:{}: feature point {}: index {} is past the mesh (it has "
+                                    "{} vertices; indices are 0-based)",
+                                    fdp.source, p.line, p.id.str(), p.vertex, vertex_count));
+  return {};
+}
+
 std::string format_xface_fdp(const XfaceFdp& fdp) {
   pugi::xml_document doc;
   pugi::xml_node root = doc.append_child("xfdp");

@@ -47,6 +47,10 @@ Expected<XfaceFdp> read_xface_fdp(const std::filesystem::path& file);
 Expected<XfaceFdp> parse_xface_fdp(std::string_view text, const std::string& source,
                                    const std::filesystem::path& directory = {});
 
+// Every point's index against a mesh of `vertex_count` vertices: an index past it is an error
+// naming the file, the line, the point and the index.
+Expected<void> check_xface_indices(const XfaceFdp& fdp, long long vertex_count);
+
 // The file form (for tests and seeds): <xfdp> with <head><file version>, the Rest entity's mesh,
 // and one <fdp> per point with its indices and influences (fap written 0-based).
 std::string format_xface_fdp(const XfaceFdp& fdp);
