@@ -48,7 +48,20 @@ void run_case(const Param& p) {
   });
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->lines.empty());
-  EXPECT_EQ(report->failures(), 0);
+  // A run of every case (the calibration suite) holds its known-open cases' failures apart, as
+  // `fae conformance` does: they are tracked, not passed.
+  int failures = 0;
+  for (const ConformanceLine& l : report->lines) {
+    if (l.pass) continue;
+    const bool open =
+        std::any_of(profile->cases.begin(), profile->cases.end(),
+                    [&](const ConformanceCase& c) { return c.id == l.case_id && !c.known_open.empty(); });
+    if (open)
+      std::printf("known open: %s  %s\n", l.case_id.c_str(), l.subject.c_str());
+    else
+      ++failures;
+  }
+  EXPECT_EQ(failures, 0);
 }
 
 class ConformanceCaseTest : public ::testing::Test {

@@ -23,10 +23,18 @@ import sys
 
 CORPUS_FACTOR = 1.25
 DEFAULT_FRACTION = 0.25
+# Left FAP, right FAP, sign (fae::fap_mirror): a pair shares one working range, the union of what
+# the corpus sends either (the right one's values times sign), so that left and right move alike.
+MIRROR_PAIRS = [
+    (6, 7, 1), (8, 9, 1), (10, 11, 1), (12, 13, 1), (19, 20, 1), (21, 22, 1), (23, 24, -1), (25, 26, 1),
+    (27, 28, 1), (29, 30, 1), (31, 32, 1), (33, 34, 1), (35, 36, 1), (37, 38, 1), (39, 40, 1), (41, 42, 1),
+    (53, 54, 1), (55, 56, 1), (57, 58, 1), (59, 60, 1), (61, 62, 1), (65, 66, 1), (67, 68, 1),
+]
 
 
 def corpus_extremes(fae, corpus):
-    """FAP number -> [min, max] over every .fap file of the corpus, and the files read."""
+    """FAP number -> [min, max] over every .fap file of the corpus (a mirror pair's together), and
+    the files read."""
     files = sorted(pathlib.Path(corpus).glob("*.fap"))
     if not files:
         sys.exit(f"working_ranges: no .fap file in {corpus}")
@@ -43,6 +51,12 @@ def corpus_extremes(fae, corpus):
             n, lo, hi = int(m.group(1)), float(m.group(2)), float(m.group(3))
             e = ext.setdefault(n, [0.0, 0.0])
             e[0], e[1] = min(e[0], lo), max(e[1], hi)
+    for left, right, sign in MIRROR_PAIRS:
+        a, b = ext.get(left, [0.0, 0.0]), ext.get(right, [0.0, 0.0])
+        b = sorted([sign * b[0], sign * b[1]])
+        both = [min(a[0], b[0]), max(a[1], b[1])]
+        ext[left] = both
+        ext[right] = sorted([sign * both[0], sign * both[1]])
     return ext, files
 
 
@@ -62,7 +76,7 @@ def main():
         % CORPUS_FACTOR,
         "# corpus does not go) and %d%% of the default range (positive side only when unidirectional)."
         % round(100 * DEFAULT_FRACTION),
-        "# corpus: the corpus's furthest values, for reference.",
+        "# corpus: the corpus's furthest values (a mirror pair's, left and right, together), for reference.",
         "working_ranges:",
     ]
     for r in table:

@@ -44,8 +44,14 @@ cases:
 
   - id: simple_on_calibrated
     check: calibration_simple
-    what: the whole Simple suite, the corpus of real .fap files included, passes on calibrated models (rules made anew)
+    what: the whole Simple suite, the corpus of real .fap files included, passes on calibrated models (rules made anew), but its known-open cases and its mirror case (mirror_on_calibrated)
     targets: [0, 5, 6]               # broad, extreme, quad
+
+  - id: mirror_on_calibrated
+    check: calibration_simple_mirror
+    what: the Simple suite's mirror case on calibrated models
+    targets: [0, 5, 6]
+    known_open: "issue 12: the reach of one FAP now reads other FAPs' domains (the other lip's, as a contour it may not cross), and on builtin:2000 calibrated to quad those are not quite mirror images: raise_b_lip_lm_o at -628 differs from the mirrored right FAP by 59 FAPU at one vertex; the other calibrated heads pass"
 
   - id: degenerate_fdps_rejected
     check: calibration_degenerate

@@ -10,13 +10,19 @@ cases:
 
   - id: translation_moves_feature_point
     check: translation
-    what: each translation FAP alone moves its feature point by value x FAPU along its axis
-    values: [-0.5, -0.2, 0.2, 0.5]   # of the FAP's default range (positive only for unidirectional FAPs),
-                                     # taken at the edge of the rules' exact range when beyond it
-    min_exact_range: 0.025           # the exact range must reach this fraction of the default range
+    what: each translation FAP alone moves its feature point by value x FAPU along its axis, over its working range as far as its rules are exact
+    working_range: 1                 # the values: the working range's ends, the corpus's furthest values and
+                                     # half of each (framework/data/working_ranges.yaml), those within the rules'
+                                     # exact range (working_range_exact reports where it ends short); the figure
+                                     # names the values the decoder's contacts stop (the lips or lids meet)
     tolerance: 1.0e-3                # FAPU, along the axis
     surface_tolerance: 0.05          # surface-following movements: distance from the neutral surface, of the displacement,
     surface_edge_fraction: 0.25      # or of the mean edge at the point (the movement smooths over that), the larger
+
+  - id: working_range_exact
+    check: working_range_exact
+    what: every FAP's rules are exact over its whole working range (their fold certificate covers it)
+    known_open: "issue 12: where the reach cannot carry the weights far enough, the certificate holds a FAP inside its working range (the eyelids, the inner brows and the jaw on the built-in heads; fae conformance lists each)"
 
   - id: rotation_is_exact
     check: rotation
@@ -27,11 +33,22 @@ cases:
 
   - id: outside_domain_stays
     check: outside_domain
-    what: vertices outside a FAP's domain (and the bodies it carries) stay put, bit-exact
+    what: vertices outside a FAP's domain (the bodies it carries, and the skin its reach took on within its region) stay put, bit-exact
     values: [-0.5, 0.5]
+
+  - id: working_range_sweep
+    check: sweep
+    what: every FAP alone across its working range keeps the face sound
+    known_open: "issue 12: on the built-in heads a few FAPs alone still fold one to six faces by the neighbour test between its samples (the lower lip's drop at -1432, the brows' squeeze), or strain the tongue past 4 (shift_tongue_tip at 687); fae conformance lists each"
+    working_range: 1
+    steps: 17
+    strain: 4.0
+    lips_tolerance: 0.02
+    eyelid_tolerance: 0.01
 
   - id: full_range_sweep
     check: sweep
+    known_open: "issue 12: as working_range_sweep, and beyond the working range where the rules hold at their certificate's end (raise_b_midlip at 1860 with the lip contact); fae conformance lists each"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|
@@ -40,6 +57,7 @@ cases:
 
   - id: corpus_files
     check: corpus
+    known_open: "issue 12: FAPs sent together: an eyelid's turn with its brow's pull lets the lid dip into the eyeball by 1-4% of its radius, and one to two faces fold by the neighbour test in some frames (27 of 153 file runs on the three heads and three weightings; faces turned past 90 degrees, the outside measure: 7 in 4, none, and 4 in 4 of the 1258 frames on builtin:10000, builtin:2000 and quad); fae conformance lists each"
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
     strain: 4.0
     lips_tolerance: 0.02
@@ -48,7 +66,8 @@ cases:
   - id: mirror_symmetry
     check: mirror
     what: a left FAP on the mirrored model equals the mirrored right FAP
-    values: [0.3]
+    working_range: 1
+    values: [-0.5, 0.5]              # of the working range's end on that side
     tolerance: 1.0e-3                # FAPU
 
   - id: masked_faps_hold

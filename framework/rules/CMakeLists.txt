@@ -1,15 +1,16 @@
 # rules: rules as data, their generation from a model's semantics by the movement and weighting
-# plugins (whose interfaces are here), weight families, sound ranges, joint limits, lip and lid
-# contact.
+# plugins (whose interfaces are here), weight families, reach, the fold certificate, lip and lid
+# contact, and the soundness measure of posed meshes.
 fae_add_stage(rules DEPENDS core mesh model
   SOURCES
     src/fold_certificate.cpp
     src/joint_limit.cpp
     src/lid_contact.cpp
     src/lip_contact.cpp
+    src/reach.cpp
     src/rule.cpp
     src/rule_generation.cpp
-    src/sound_range.cpp
+    src/sound_mesh.cpp
     src/weight_families.cpp)
 
 # The interfaces of the plugin kinds whose header is here (cmake/FaePlugin.cmake).
@@ -20,5 +21,5 @@ foreach(kind movement weighting)
 endforeach()
 
 if(FAE_BUILD_TESTS)
-  fae_add_test(rules_test SOURCES tests/fold_certificate_test.cpp LIBS fae::rules)
+  fae_add_test(rules_test SOURCES tests/fold_certificate_test.cpp tests/reach_test.cpp LIBS fae::rules)
 endif()

@@ -10,10 +10,11 @@
 #include "fae/core/registry.hpp"
 #include "fae/core/working_range.hpp"
 #include "fae/model/model_source.hpp"
+#include "fae/model/semantics.hpp"
 #include "fae/rules/fold_certificate.hpp"
 #include "fae/rules/rule.hpp"
 #include "fae/rules/rule_generation.hpp"
-#include "fae/rules/sound_range.hpp"
+#include "fae/rules/sound_mesh.hpp"
 
 namespace fae {
 namespace {
@@ -73,8 +74,9 @@ TEST(Animator, MatchesTheReferenceOnRandomFrames) {
 }
 
 // A flat 3 x 3 grid, unit spacing; a rule moves the centre vertex along +x at one unit per
-// FAP unit: it crosses its right neighbour's edge at F = 1, and the face folds there.
-TEST(SoundRange, StopsWhereTheFaceFolds) {
+// FAP unit. Held outside [-0.95, 0.95], it does there what it did at the limit; within, what it
+// did before.
+TEST(HoldOutside, KeepsTheEffectAtTheLimit) {
   Mesh grid;
   grid.V.resize(9, 3);
   for (int j = 0; j < 3; ++j)
@@ -92,16 +94,7 @@ TEST(SoundRange, StopsWhereTheFaceFolds) {
   r.borders = {-10, 0, 10};
   r.vertices = {4};
   r.table = {1, 0, 0, 1, 0, 0};
-  const SoundMesh sound(grid);
-  SoundRangeOptions o;
-  o.range = 10;
-  o.max_strain = 100;
-  const auto range = sound_range(r, sound, o);
-  EXPECT_GT(range[1], 0.9);
-  EXPECT_LE(range[1], 1.0);
-  EXPECT_LT(range[0], -0.9);
-  EXPECT_GE(range[0], -1.0);
-  // Past the limit the held rule does what it did at the limit; within, what it did before.
+  const std::array<double, 2> range{-0.95, 0.95};
   Rule held = r;
   hold_outside(held, float(range[0]), float(range[1]));
   EXPECT_FLOAT_EQ(held.high, float(range[1]));
@@ -120,9 +113,6 @@ TEST(SoundRange, StopsWhereTheFaceFolds) {
     apply_rule_reference(r, std::clamp(F, -25.0, 20.0), want);
     EXPECT_NEAR(a(4, 0), want(4, 0), 1e-6) << "F = " << F;
   }
-  // The strain bound: an edge may not stretch past 1 + max_strain.
-  o.max_strain = 0.25;
-  EXPECT_LE(sound_range(r, sound, o)[1], 0.25 + 1e-6);
 }
 
 // A FAP's exact range is where every one of its rules is exact: the intersection.
@@ -137,53 +127,58 @@ TEST(ExactRange, IsTheIntersectionOverTheFapsRules) {
   EXPECT_TRUE(std::isinf(none[0]) && none[0] < 0 && std::isinf(none[1]) && none[1] > 0);
 }
 
-TEST(GeneratedRules, HoldWithinTheirSoundRange) {
+// Every rule does exactly what its movement does over the FAP's working range (the translations:
+// their exact range holds it) and holds beyond, at most twice the working range out.
+TEST(GeneratedRules, ExactOverTheWorkingRangeHeldBeyond) {
   const Built& b = head();
-  const SoundMesh sound(b.model.mesh);
   for (const Rule& r : b.rules.rules) {
     ASSERT_LE(r.low, 0.0f);
     ASSERT_GE(r.high, 0.0f);
-    // Every rule holds somewhere: at most twice the default range is swept.
+    const WorkingRange& range = working_range(r.fap);
+    const FapRule* fr = fap_rule(r.fap);
+    if (fr && std::string(fr->movement) == "translate_axis" &&
+        b.model.fap[std::size_t(r.fap)].movement.empty()) {
+      EXPECT_LE(r.low, range.low) << "FAP " << r.fap;
+      EXPECT_GE(r.high, range.high) << "FAP " << r.fap;
+    }
+    EXPECT_LE(r.high, std::max(2 * range.high, 0.0) + 1e-3) << "FAP " << r.fap;
+    EXPECT_GE(r.low, std::min(2 * range.low, 0.0) - 1e-3) << "FAP " << r.fap;
     const double R = fap_info(r.fap).default_range_fapu();
-    EXPECT_LE(r.high, 2 * R) << "FAP " << r.fap;
-    EXPECT_GE(r.low, -2 * R) << "FAP " << r.fap;
     for (double limit : {double(r.low), double(r.high)}) {
       MatrixX3d edge = b.model.mesh.V, beyond = b.model.mesh.V;
       apply_rule_reference(r, limit, edge);
-      apply_rule_reference(r, limit < 0 ? -5 * R : 5 * R, beyond);
+      apply_rule_reference(r, limit < 0 ? std::min(-5 * R, 2 * limit) : std::max(5 * R, 2 * limit), beyond);
       EXPECT_LT((edge - beyond).cwiseAbs().maxCoeff(), 1e-9) << "FAP " << r.fap << " beyond " << limit;
     }
   }
 }
 
-// The certificate reported per FAP is the certifier's on the FAP's rules as they run, over twice
-// its working range (fae/rules/fold_certificate.hpp); a held rule is certified beyond its hold.
-TEST(GeneratedRules, ReportTheirCertificatePerFap) {
+// The certificate reported per FAP is the certifier's on the FAP's rule as the movement made it,
+// searched over twice its working range (fae/rules/fold_certificate.hpp), and the rule holds at
+// its ends: exact up to there, its effect kept beyond; where it ends inside the search, a face
+// or the neighbour test ends it.
+TEST(GeneratedRules, HoldWhereTheirCertificateEnds) {
   const Built& b = head();
-  const FoldCertifier certifier(b.model.mesh);
   std::array<int, kFapCount + 1> checked{};
   for (const Rule& r : b.rules.rules) {
     const WorkingRange& range = working_range(r.fap);
-    const CertifiedRange c = certifier.certify(r, 2 * range.low, 2 * range.high);
-    const CertifiedRange& reported = b.rules.certified[static_cast<std::size_t>(r.fap)];
-    EXPECT_GE(reported.low, c.low - 1e-9) << "FAP " << r.fap;
-    EXPECT_LE(reported.high, c.high + 1e-9) << "FAP " << r.fap;
-    EXPECT_LE(reported.low, 0) << "FAP " << r.fap;
-    EXPECT_GE(reported.high, 0) << "FAP " << r.fap;
-    ++checked[static_cast<std::size_t>(r.fap)];
-  }
-  // Where a FAP's certificate ends inside the search, it names the face that ends it.
-  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-    const CertifiedRange& c = b.rules.certified[static_cast<std::size_t>(n)];
-    const WorkingRange& range = working_range(n);
+    const CertifiedRange& c = b.rules.certified[static_cast<std::size_t>(r.fap)];
+    EXPECT_LE(c.low, 0) << "FAP " << r.fap;
+    EXPECT_GE(c.high, 0) << "FAP " << r.fap;
+    EXPECT_GE(c.low, 2 * range.low - 1e-9) << "FAP " << r.fap;
+    EXPECT_LE(c.high, 2 * range.high + 1e-9) << "FAP " << r.fap;
+    // The rule is exact no further than its certificate (less only where its movement's own law
+    // ends first: the jaw at the bottom of its circle).
+    EXPECT_GE(r.low, static_cast<float>(c.low) - 1e-3f) << "FAP " << r.fap;
+    EXPECT_LE(r.high, static_cast<float>(c.high) + 1e-3f) << "FAP " << r.fap;
     if (c.high < 2 * range.high) {
-      EXPECT_GE(c.face_high, 0) << "FAP " << n;
-      EXPECT_LT(c.face_high, b.model.mesh.F.rows()) << "FAP " << n;
+      EXPECT_TRUE(c.face_high >= 0 || c.neighbour_high) << "FAP " << r.fap;
     }
     if (c.low > 2 * range.low) {
-      EXPECT_GE(c.face_low, 0) << "FAP " << n;
-      EXPECT_LT(c.face_low, b.model.mesh.F.rows()) << "FAP " << n;
+      EXPECT_TRUE(c.face_low >= 0 || c.neighbour_low) << "FAP " << r.fap;
     }
+    EXPECT_LT(c.face_high, b.model.mesh.F.rows());
+    ++checked[static_cast<std::size_t>(r.fap)];
   }
   EXPECT_GT(checked[31], 0);
 }
@@ -262,26 +257,25 @@ TEST(WeightFamilies, ShareInsteadOfAddingUp) {
   }
 }
 
-// A squeeze leaves the midline where it is: the two squeezes at their ends bring no vertex
-// across it, and the vertices nearest it hardly move.
-TEST(Midline, SqueezesDoNotCrossIt) {
+// Two squeezes sent together push the skin between the brows from both sides: at their ends (and
+// beyond, where the rules hold) no face between them folds or turns over (each alone takes that skin
+// in by its reach, fae/rules/reach.hpp; together the joint limit of the pair draws them back where
+// they would fold it, fae/rules/joint_limit.hpp).
+TEST(Midline, SqueezesTogetherFoldNothing) {
   const Built& b = head();
   const Animator animator(b.model.mesh, b.rules);
+  const SoundMesh sound(b.model.mesh);
+  std::vector<int> faces(static_cast<std::size_t>(b.model.mesh.F.rows()));
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
   std::vector<float> out(animator.vertex_count() * 3);
-  FapValues both{};
-  both[37] = both[38] = 2 * fap_info(37).default_range_fapu();
-  animator.animate(both, out);
-  const double x0 = b.model.feature_point({7, 1})->x();
-  for (int fap : {37, 38}) {
-    const double band = 0.5 * std::abs(b.model.feature_point(fap_info(fap).feature_point)->x() - x0);
-    for (int v : b.model.fap[std::size_t(fap)].domain) {
-      const double before = b.model.mesh.V(v, 0) - x0, after = at(out, v).x() - x0;
-      if (before == 0) continue;
-      EXPECT_GT(before * after, 0) << "FAP " << fap << " vertex " << v;
-      if (std::abs(before) < 0.1 * band) {
-        EXPECT_LT(std::abs(after - before), 0.05 * band) << "vertex " << v;
-      }
-    }
+  for (double scale : {1.0, 2.0}) {
+    FapValues both{};
+    both[37] = both[38] = scale * working_range(37).high;
+    animator.animate(both, out);
+    MatrixX3d P(b.model.mesh.V.rows(), 3);
+    for (Eigen::Index v = 0; v < P.rows(); ++v) P.row(v) = at(out, int(v)).transpose();
+    EXPECT_EQ(sound.folds(P, faces), 0) << "at " << both[37];
+    EXPECT_EQ(sound.turned(P, faces), 0) << "at " << both[37];
   }
 }
 

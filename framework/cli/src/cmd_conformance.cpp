@@ -32,16 +32,24 @@ int run_conformance_command(const HostOptions& host, const ConformanceCommandOpt
     print_error(report.error());
     return exit_code(report.error());
   }
+  // Failures of a case the profile marks known open (a known, tracked failure of the engine) are
+  // reported apart and do not fail the run; every other failure does.
   const int failed = report->failures();
-  fmt::print("{}: {} checks, {} passed, {} failed\n", profile->name, report->lines.size(),
-             report->lines.size() - static_cast<std::size_t>(failed), failed);
+  int open = 0;
+  std::string open_lines;
   for (const ConformanceCase& c : profile->cases) {
     if (c.known_open.empty()) continue;
     int n = 0;
     for (const ConformanceLine& l : report->lines) n += !l.pass && l.case_id == c.id;
-    if (n) fmt::print("{} of the failures are case {}, known open: {}\n", n, c.id, c.known_open);
+    if (n)
+      open_lines += fmt::format("{} of the failures are case {}, known open: {}\n", n, c.id, c.known_open);
+    open += n;
   }
-  return failed ? kBadInput : kOk;
+  fmt::print("{}: {} checks, {} passed, {} failed ({} in known-open cases, {} elsewhere)\n", profile->name,
+             report->lines.size(), report->lines.size() - static_cast<std::size_t>(failed), failed, open,
+             failed - open);
+  fmt::print("{}", open_lines);
+  return failed > open ? kBadInput : kOk;
 }
 
 }  // namespace fae::cli

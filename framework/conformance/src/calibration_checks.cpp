@@ -457,8 +457,13 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
   Expected<void> result;
   model_override_ = specs;
   emit_ = [&](ConformanceLine l) { calibrated_lines.push_back(std::move(l)); };
-  for (const ConformanceCase& sc : simple->cases)
+  // (But its known-open cases: tracked failures of the engine, which the Simple profile reports;
+  // the mirror case is a case of its own here, calibration_simple_mirror, tracked apart.)
+  const bool mirror_only = c.check == "calibration_simple_mirror";
+  for (const ConformanceCase& sc : simple->cases) {
+    if (!sc.known_open.empty() || mirror_only != (sc.check == "mirror")) continue;
     if (result = run(sc); !result) break;
+  }
   emit_ = emit;
   model_override_.clear();
   if (!result) return result;

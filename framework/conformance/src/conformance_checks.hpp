@@ -11,7 +11,7 @@
 #include "fae/conformance/conformance.hpp"
 #include "fae/model/face_model.hpp"
 #include "fae/rules/rule_generation.hpp"
-#include "fae/rules/sound_range.hpp"
+#include "fae/rules/sound_mesh.hpp"
 
 namespace fae::conformance {
 
@@ -51,6 +51,7 @@ struct Subject {
 struct Soundness {
   bool finite = true;
   int folds = 0;            // faces folded over their neighbours (and not at neutral)
+  int turned = 0;           // faces turned more than 90 degrees from their neutral normal
   double lid_depth = 0;     // deepest lid vertex inside an eyeball (nearer its centre than
                             // min(radius, neutral distance)), of the radius
   double lip_crossing = 0;  // how far an upper inner lip point went below its lower one (beyond
@@ -76,6 +77,7 @@ class Runner {
 
   Expected<void> neutral(const ConformanceCase& c);
   Expected<void> translation(const ConformanceCase& c);
+  Expected<void> working_range_exact(const ConformanceCase& c);
   Expected<void> rotation(const ConformanceCase& c);
   Expected<void> outside_domain(const ConformanceCase& c);
   Expected<void> sweep(const ConformanceCase& c);

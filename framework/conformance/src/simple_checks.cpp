@@ -7,6 +7,7 @@
 #include <map>
 
 #include "conformance_checks.hpp"
+#include "fae/core/working_range.hpp"
 #include "fae/model/model_source.hpp"
 #include "fae/model/semantics.hpp"
 #include "fae/stream/builtin_sequence.hpp"
@@ -43,6 +44,20 @@ std::vector<double> values_of(const ConformanceCase& c, int fap,
     const double v = std::clamp(std::round(f * range_of(fap)), std::ceil(exact[0]), std::floor(exact[1]));
     if (v != 0 && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
   }
+  return out;
+}
+
+// The values a working-range case sends a FAP: the working range's ends (fae/core/working_range.hpp),
+// the corpus's furthest values and half of each, on each side the range has.
+std::vector<double> working_values(int fap) {
+  const WorkingRange& r = working_range(fap);
+  std::vector<double> out;
+  for (double v : {r.low, r.corpus_low, 0.5 * r.corpus_low, 0.5 * r.corpus_high, r.corpus_high, r.high}) {
+    v = std::round(v);
+    if (v != 0 && v >= r.low && v <= r.high && std::find(out.begin(), out.end(), v) == out.end())
+      out.push_back(v);
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -84,16 +99,6 @@ FeaturePointId mirror_of(FeaturePointId id) {
   auto it = pairs.find(id);
   return it == pairs.end() ? id : it->second;
 }
-
-// Left FAP, right FAP, and the sign that makes "right at s*v" the mirror of "left at v".
-struct MirrorPair {
-  int left, right;
-  int sign;
-};
-constexpr MirrorPair kMirrorPairs[] = {
-    {6, 7, 1},   {8, 9, 1},   {10, 11, 1}, {12, 13, 1}, {19, 20, 1}, {21, 22, 1}, {23, 24, -1}, {25, 26, 1},
-    {27, 28, 1}, {29, 30, 1}, {31, 32, 1}, {33, 34, 1}, {35, 36, 1}, {37, 38, 1}, {39, 40, 1},  {41, 42, 1},
-    {53, 54, 1}, {55, 56, 1}, {57, 58, 1}, {59, 60, 1}, {61, 62, 1}, {65, 66, 1}, {67, 68, 1}};
 
 // Distance from p to the nearest of the faces (of the neutral mesh) near it.
 double distance_to_surface(const Mesh& mesh, const std::vector<int>& faces, const Eigen::Vector3d& p) {
@@ -237,6 +242,16 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
         for (int v : s->model.fap[static_cast<std::size_t>(lid)].domain)
           moved[static_cast<std::size_t>(v)] = 1;
   }
+  // And the skin its reach took on (fae/rules/reach.hpp), within the FAP's region: at most
+  // max_reach_es ES0 from its feature point.
+  for (const Rule& r : s->rules.rules) {
+    auto& moved = s->moved[static_cast<std::size_t>(r.fap)];
+    const int fp = s->model.vertex_of(fap_info(r.fap).feature_point);
+    if (fp < 0) continue;
+    const double region = max_reach_es(r.fap) * s->fapu.es0 * (1 + 1e-9);
+    for (int v : r.vertices)
+      if ((mesh.V.row(v) - mesh.V.row(fp)).norm() <= region) moved[static_cast<std::size_t>(v)] = 1;
+  }
   for (int lid : {19, 20, 21, 22})
     for (int v : s->model.fap[static_cast<std::size_t>(lid)].domain) s->lid_vertices.push_back(v);
   std::sort(s->lid_vertices.begin(), s->lid_vertices.end());
@@ -273,8 +288,9 @@ Soundness soundness(const Subject& s, std::span<const float> p, const FapValues&
   MatrixX3d P(n, 3);
   for (Eigen::Index v = 0; v < n; ++v) P.row(v) = at(p, int(v)).transpose();
   // Folds (a face whose normal opposes its neighbours'; rotation does not count) and strain,
-  // measured as rule generation measures them (fae/rules/sound_range.hpp).
+  // measured as rule generation measures them (fae/rules/sound_mesh.hpp).
   q.folds = s.sound_mesh->folds(P, s.all_faces);
+  q.turned = s.sound_mesh->turned(P, s.all_faces);
   q.strain = s.sound_mesh->strain(P, s.all_edges);
   // Eyelids outside the eyeballs: each eyeball's centre where the rigid motion of its vertices
   // (a least-squares fit) now puts it.
@@ -312,15 +328,16 @@ Soundness soundness(const Subject& s, std::span<const float> p, const FapValues&
 }
 
 bool sound(const Soundness& q, const ConformanceCase& c) {
-  return q.finite && q.folds == 0 && q.strain <= c.number("strain", 4.0) &&
+  return q.finite && q.folds == 0 && q.turned == 0 && q.strain <= c.number("strain", 4.0) &&
          q.lip_crossing <= c.number("lips_tolerance", 0.02) &&
          q.lid_depth <= c.number("eyelid_tolerance", 0.01);
 }
 
 std::string describe(const Soundness& q) {
   if (!q.finite) return "NaN or infinite position";
-  return fmt::format("folds {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius",
-                     q.folds, q.strain, q.lip_crossing, q.lid_depth);
+  return fmt::format(
+      "folds {}, turned over {}, strain {:.3f}, lips cross {:.4f} MNS0, lids in eyeball {:.4f} of radius",
+      q.folds, q.turned, q.strain, q.lip_crossing, q.lid_depth);
 }
 
 // The one list of checks a manifest's `check:` may name, of both profiles.
@@ -329,6 +346,7 @@ Expected<void> Runner::run(const ConformanceCase& c) {
   static const std::map<std::string, Check, std::less<>> checks{
       {"neutral", &Runner::neutral},
       {"translation", &Runner::translation},
+      {"working_range_exact", &Runner::working_range_exact},
       {"rotation", &Runner::rotation},
       {"outside_domain", &Runner::outside_domain},
       {"sweep", &Runner::sweep},
@@ -345,6 +363,7 @@ Expected<void> Runner::run(const ConformanceCase& c) {
       {"calibration_eyeballs", &Runner::calibration_eyeballs},
       {"calibration_texture", &Runner::calibration_texture},
       {"calibration_simple", &Runner::calibration_simple},
+      {"calibration_simple_mirror", &Runner::calibration_simple},
       {"calibration_degenerate", &Runner::calibration_degenerate},
       {"fit_linear_copy", &Runner::fit_hand_worked},
       {"fit_polynomial", &Runner::fit_hand_worked},
@@ -378,9 +397,10 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
   const double tol = c.number("tolerance", 1e-3), surf_tol = c.number("surface_tolerance", 0.05);
   const double min_exact = c.number("min_exact_range", 0.05);
   const double surf_edge = c.number("surface_edge_fraction", 0.1);
+  const bool working = c.number("working_range", 0) != 0;
   return each_subject([&](const Subject& S) -> Expected<void> {
     const Mesh& mesh = S.model.mesh;
-    std::vector<float> out(S.neutral.size());
+    std::vector<float> out(S.neutral.size()), full(S.neutral.size());
     for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
       const FapInfo& info = fap_info(n);
       if (info.is_rotation() || info.axis() < 0 || !S.model.fap[static_cast<std::size_t>(n)].defined)
@@ -388,13 +408,22 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
       const int fp = S.model.vertex_of(info.feature_point);
       const std::string mv = movement_of(S.model, n);
       const double unit = S.fapu.unit(info.unit);
+      const auto& exact = S.exact[static_cast<std::size_t>(n)];
       Eigen::Vector3d axis = Eigen::Vector3d::Zero();
       axis[info.axis()] = info.sign();
       double worst = 0, worst_off = 0, worst_surface = 0;
-      for (double v : values_of(c, n, S.exact[static_cast<std::size_t>(n)])) {
-        FapValues values{};
-        values[static_cast<std::size_t>(n)] = v;
-        S.rules_alone->animate(values, out);
+      std::string contact;
+      // Over the working range, the values the rules are exact at (the part their certificate
+      // covers: the working_range_exact case reports the rest); else fractions of the default range.
+      std::vector<double> values = working ? working_values(n) : values_of(c, n, exact);
+      if (working)
+        values.erase(std::remove_if(values.begin(), values.end(),
+                                    [&](double v) { return v < exact[0] || v > exact[1]; }),
+                     values.end());
+      for (double v : values) {
+        FapValues fv{};
+        fv[static_cast<std::size_t>(n)] = v;
+        S.rules_alone->animate(fv, out);
         const Eigen::Vector3d d = at(out, fp) - mesh.V.row(fp).transpose();
         // Outputs are float32: an error within 4 ulp of the point's coordinates is rounding.
         const double ulp = 4 * std::numeric_limits<float>::epsilon() * at(out, fp).cwiseAbs().maxCoeff();
@@ -407,15 +436,56 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
           worst_surface =
               std::max(worst_surface, distance_to_surface(mesh, S.all_faces, at(out, fp)) / allowed);
         }
+        if (!working) continue;
+        // The decoder with its contacts: where they stop the feature point (the lips or lids
+        // met), the value is contact-limited, reported apart from the exact ones.
+        S.animator->animate(fv, full);
+        const double got = (at(full, fp) - mesh.V.row(fp).transpose()).dot(axis) / (v * unit);
+        if (std::abs(got - 1) * std::abs(v) > tol)
+          contact += fmt::format("{}{}: {:.2f}", contact.empty() ? "contact-limited at " : ", ", v, got);
       }
-      const bool pass =
-          worst <= tol && worst_off <= tol && worst_surface <= 1 && exact_range_enough(S, n, min_exact);
-      std::string fig = fmt::format("{}; along the axis off by {:.2e} FAPU", exact_figure(S, n), worst);
+      // Over the working range the case checks exactness where the rules are exact; how far that
+      // reaches is the working_range_exact case's.
+      const bool pass = worst <= tol && worst_off <= tol && worst_surface <= 1 &&
+                        (working || exact_range_enough(S, n, min_exact));
+      std::string fig;
+      if (working) {
+        const WorkingRange& r = working_range(n);
+        fig = fmt::format(
+            "exact over [{:.1f}, {:.1f}] of its working range [{}, {}] ({:.2f} and {:.2f} of its ends)",
+            std::max(exact[0], r.low), std::min(exact[1], r.high), r.low, r.high,
+            r.low < 0 ? std::min(1.0, exact[0] / r.low) : 1.0, std::min(1.0, exact[1] / r.high));
+      } else {
+        fig = exact_figure(S, n);
+      }
+      fig += fmt::format("; along the axis off by {:.2e} FAPU", worst);
       if (mv == "translate_axis") fig += fmt::format(", across it {:.2e} FAPU", worst_off);
       if (mv == "translate_surface")
         fig += fmt::format(", off the surface {:.2f} of the allowance", worst_surface);
+      if (!contact.empty()) fig += "; " + contact;
       line(c, fmt::format("{} FAP {} {} ({})", S.label(), n, info.name, mv), pass, fig);
     }
+    return {};
+  });
+}
+
+// Each FAP's rules are exact over its whole working range (their certificate covers it).
+Expected<void> Runner::working_range_exact(const ConformanceCase& c) {
+  return each_subject([&](const Subject& S) -> Expected<void> {
+    int faps = 0;
+    std::string short_of;
+    for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+      if (!S.model.fap[static_cast<std::size_t>(n)].defined) continue;
+      ++faps;
+      const WorkingRange& r = working_range(n);
+      const auto& x = S.exact[static_cast<std::size_t>(n)];
+      const double lo = r.low < 0 ? std::min(1.0, x[0] / r.low) : 1.0, hi = std::min(1.0, x[1] / r.high);
+      if (lo < 1 - 1e-6 || hi < 1 - 1e-6)
+        short_of += fmt::format("{}{} {:.2f}/{:.2f}", short_of.empty() ? "" : ", ", n, lo, hi);
+    }
+    line(c, fmt::format("{} ({} FAPs)", S.label(), faps), short_of.empty(),
+         short_of.empty() ? "every FAP exact over its working range"
+                          : "exact over part of it only (FAP low/high fraction): " + short_of);
     return {};
   });
 }
@@ -502,17 +572,23 @@ Expected<void> Runner::outside_domain(const ConformanceCase& c) {
 
 Expected<void> Runner::sweep(const ConformanceCase& c) {
   const int steps = std::max(2, static_cast<int>(c.number("steps", 9)));
+  const bool working = c.number("working_range", 0) != 0;
   return each_subject([&](const Subject& S) -> Expected<void> {
     std::vector<float> out(S.neutral.size());
     for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
       if (!S.model.fap[static_cast<std::size_t>(n)].defined) continue;
       const double R = range_of(n);
       const bool uni = fap_info(n).direction == Direction::unidirectional;
+      // Over the working range, or the default range (0..R for a unidirectional FAP).
+      const double lo = working ? working_range(n).low
+                        : uni   ? 0
+                                : -R,
+                   hi = working ? working_range(n).high : R;
       Soundness worst;
       double at_value = 0;
       bool ok = true;
       for (int k = 0; k < steps; ++k) {
-        const double v = uni ? R * k / (steps - 1) : -R + 2 * R * k / (steps - 1);
+        const double v = lo + (hi - lo) * k / (steps - 1);
         FapValues values{};
         values[static_cast<std::size_t>(n)] = v;
         S.animator->animate(values, out);
@@ -528,7 +604,7 @@ Expected<void> Runner::sweep(const ConformanceCase& c) {
           worst.lid_depth = std::max(worst.lid_depth, q.lid_depth);
         }
       }
-      line(c, fmt::format("{} FAP {} {} over +-{}", S.label(), n, fap_info(n).name, R), ok,
+      line(c, fmt::format("{} FAP {} {} over [{}, {}]", S.label(), n, fap_info(n).name, lo, hi), ok,
            ok ? describe(worst) : fmt::format("at {}: {}", at_value, describe(worst)));
     }
     return {};
@@ -582,6 +658,7 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
         worst.lip_crossing = std::max(worst.lip_crossing, q.lip_crossing);
         worst.lid_depth = std::max(worst.lid_depth, q.lid_depth);
         worst.folds = std::max(worst.folds, q.folds);
+        worst.turned = std::max(worst.turned, q.turned);
         ++frames;
       }
       const bool pass = failure.empty();
@@ -591,6 +668,11 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
     return {};
   });
 }
+
+// Left FAP, right FAP, and the sign that makes "right at s*v" the mirror of "left at v".
+struct MirrorPairView {
+  int left, right, sign;
+};
 
 Expected<void> Runner::mirror(const ConformanceCase& c) {
   const double tol = c.number("tolerance", 1e-3);
@@ -618,16 +700,23 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
       if (!rb) return rb.error();
       const Animator A(a.mesh, *ra), B(b.mesh, *rb);
       std::vector<float> pa(A.vertex_count() * 3), pb(B.vertex_count() * 3);
-      double worst = 0;
-      int worst_pair = 0;
-      for (const MirrorPair& pair : kMirrorPairs) {
+      double worst = 0, worst_value = 0;
+      int worst_pair = 0, worst_vertex = -1;
+      for (int left = kFirstLowLevelFap; left <= kFapCount; ++left) {
+        const FapMirror mirror = fap_mirror(left);
+        if (mirror.fap <= left) continue;  // each pair once, left first
+        const MirrorPairView pair{left, mirror.fap, mirror.sign};
         if (!a.fap[static_cast<std::size_t>(pair.right)].defined ||
             !b.fap[static_cast<std::size_t>(pair.left)].defined)
           continue;
         const FapInfo& info = fap_info(pair.left);
         const double unit = ra->fapu.unit(info.unit);
         for (double f : c.numbers.count("values") ? c.numbers.at("values") : std::vector<double>{0.3}) {
-          const double v = std::round(f * range_of(pair.left));
+          // A fraction of the default range, or of the working range's end on its side.
+          const WorkingRange& wr = working_range(pair.left);
+          const double v = std::round(c.number("working_range", 0) != 0 ? f * (f < 0 ? -wr.low : wr.high)
+                                                                        : f * range_of(pair.left));
+          if (v == 0) continue;
           FapValues va{}, vb{};
           va[static_cast<std::size_t>(pair.right)] = pair.sign * v;
           vb[static_cast<std::size_t>(pair.left)] = v;
@@ -640,12 +729,14 @@ Expected<void> Runner::mirror(const ConformanceCase& c) {
             const double dx = -pa[3 * q] - pb[3 * q], dy = pa[3 * q + 1] - pb[3 * q + 1],
                          dz = pa[3 * q + 2] - pb[3 * q + 2];
             const double d = std::sqrt(dx * dx + dy * dy + dz * dz) / scale;
-            if (d > worst) worst = d, worst_pair = pair.left;
+            if (d > worst)
+              worst = d, worst_pair = pair.left, worst_value = v, worst_vertex = static_cast<int>(q);
           }
         }
       }
       line(c, fmt::format("{} {} (left FAPs on the mirror)", m, w), worst <= tol,
-           fmt::format("largest difference {:.2e} FAPU (FAP {})", worst, worst_pair));
+           fmt::format("largest difference {:.2e} FAPU (FAP {} at {}, vertex {})", worst, worst_pair,
+                       worst_value, worst_vertex));
     }
   return {};
 }

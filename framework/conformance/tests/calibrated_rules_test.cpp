@@ -9,7 +9,7 @@
 #include "fae/core/registry.hpp"
 #include "fae/model/quad_head.hpp"
 #include "fae/rules/rule_generation.hpp"
-#include "fae/rules/sound_range.hpp"
+#include "fae/rules/sound_mesh.hpp"
 
 namespace fae {
 namespace {
@@ -29,7 +29,7 @@ Fdp target(const std::string& name) {
   return t ? t->fdp : Fdp{};
 }
 
-// Faces of `model` folded (fae/rules/sound_range.hpp: a face whose normal opposes its neighbours',
+// Faces of `model` folded (fae/rules/sound_mesh.hpp: a face whose normal opposes its neighbours',
 // as the Simple suite counts them) by FAP `values` under `rules`.
 int folds_under(const FaceModel& model, const RuleSet& rules, const FapValues& values) {
   const Animator animator(model.mesh, rules);
@@ -43,11 +43,11 @@ int folds_under(const FaceModel& model, const RuleSet& rules, const FapValues& v
   return SoundMesh(model.mesh).folds(P, faces);
 }
 
-// Rules made anew on a reshaped head hold the jaw together with the lower lip: the quad head
+// Rules made anew on a reshaped head carry the jaw together with the lower lip: the quad head
 // calibrated to `extreme`, its jaw wide open (314) and its lower lip's middle sent down (58 at
-// -367, a frame of the xface corpus files) turned a face at the chin over until the jaw took part
-// in the joint limits (docs/movements.md).
-TEST(Calibration, RulesMadeAnewHoldTheJawWithTheLowerLip) {
+// -367, a frame of the xface corpus files) once turned a face at the chin over (held back then by
+// joint limits, now by weights whose reach carries each FAP: docs/weighting.md).
+TEST(Calibration, RulesMadeAnewCarryTheJawWithTheLowerLip) {
   auto quad = quad_head_model();
   ASSERT_TRUE(quad) << quad.error().message;
   auto r = calibrate(*quad, target("extreme"), options());
@@ -55,23 +55,17 @@ TEST(Calibration, RulesMadeAnewHoldTheJawWithTheLowerLip) {
   Diagnostics diag;
   auto rules = generate_rules(r->model, registry(), RuleOptions{}, diag);
   ASSERT_TRUE(rules) << rules.error().message;
-  const bool jaw_joined = std::any_of(rules->joints.joints.begin(), rules->joints.joints.end(),
-                                      [](const JointLimits::Joint& j) { return j.a == 3 || j.b == 3; });
-  EXPECT_TRUE(jaw_joined);
   FapValues values{};
   values[3] = 314;
   values[58] = -367;
   EXPECT_EQ(folds_under(r->model, *rules, values), 0);
-  RuleSet unjoined = *rules;
-  unjoined.joints = {};
-  EXPECT_GT(folds_under(r->model, unjoined, values), 0);  // what the limits hold back
 }
 
 // Three FAPs of different feature-point groups that move one face together (the right lower lid's
-// close, the right inner brow's raise and the brow's squeeze, at the inner corner of the eye) are
-// swept as a triple: on the quad head reshaped to the broad one they fold that face together and
-// not in pairs (values of vreng-jag.fap, frame 45).
-TEST(Calibration, RulesMadeAnewHoldThreeFapsThatMoveOneFace) {
+// close, the right inner brow's raise and the brow's squeeze, at the inner corner of the eye): on
+// the quad head reshaped to the broad one they once folded that face together and not in pairs
+// (values of vreng-jag.fap, frame 45).
+TEST(Calibration, RulesMadeAnewCarryThreeFapsThatMoveOneFace) {
   auto quad = quad_head_model();
   ASSERT_TRUE(quad) << quad.error().message;
   auto r = calibrate(*quad, target("broad"), options());
@@ -79,18 +73,11 @@ TEST(Calibration, RulesMadeAnewHoldThreeFapsThatMoveOneFace) {
   Diagnostics diag;
   auto rules = generate_rules(r->model, registry(), RuleOptions{}, diag);
   ASSERT_TRUE(rules) << rules.error().message;
-  const auto& triples = rules->joints.triples;
-  EXPECT_TRUE(std::any_of(triples.begin(), triples.end(), [](const JointLimits::Triple& t) {
-    return t.fap == std::array<int, 3>{20, 32, 38};
-  }));
   FapValues values{};
   values[20] = 531;
   values[32] = -254;
   values[38] = 213;
   EXPECT_EQ(folds_under(r->model, *rules, values), 0);
-  RuleSet pairs_only = *rules;
-  pairs_only.joints.triples.clear();
-  EXPECT_GT(folds_under(r->model, pairs_only, values), 0);  // what the triple holds back
 }
 
 }  // namespace

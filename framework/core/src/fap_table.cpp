@@ -159,4 +159,17 @@ const char* to_string(Motion motion) {
   return "na";
 }
 
+FapMirror fap_mirror(int number) {
+  // Left FAP, right FAP, sign.
+  static constexpr int kPairs[][3] = {
+      {6, 7, 1},   {8, 9, 1},   {10, 11, 1}, {12, 13, 1}, {19, 20, 1}, {21, 22, 1}, {23, 24, -1}, {25, 26, 1},
+      {27, 28, 1}, {29, 30, 1}, {31, 32, 1}, {33, 34, 1}, {35, 36, 1}, {37, 38, 1}, {39, 40, 1},  {41, 42, 1},
+      {53, 54, 1}, {55, 56, 1}, {57, 58, 1}, {59, 60, 1}, {61, 62, 1}, {65, 66, 1}, {67, 68, 1}};
+  for (const auto& p : kPairs) {
+    if (p[0] == number) return {p[1], p[2]};
+    if (p[1] == number) return {p[0], p[2]};
+  }
+  return {};
+}
+
 }  // namespace fae

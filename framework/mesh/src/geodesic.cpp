@@ -7,21 +7,6 @@
 
 namespace fae {
 
-VertexFaces vertex_faces(const Mesh& mesh) {
-  VertexFaces vf;
-  const auto nv = static_cast<std::size_t>(mesh.V.rows());
-  vf.offsets.assign(nv + 1, 0);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++vf.offsets[static_cast<std::size_t>(mesh.F(f, k)) + 1];
-  std::partial_sum(vf.offsets.begin(), vf.offsets.end(), vf.offsets.begin());
-  vf.faces.resize(static_cast<std::size_t>(vf.offsets.back()));
-  std::vector<int> fill(vf.offsets.begin(), vf.offsets.end() - 1);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      vf.faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(mesh.F(f, k))]++)] = int(f);
-  return vf;
-}
-
 namespace {
 
 // Fast-marching update of c from a and b (Kimmel and Sethian 1998).

@@ -26,4 +26,23 @@ VertexAdjacency vertex_adjacency(const Mesh& mesh) {
   return adj;
 }
 
+VertexFaces vertex_faces(const Mesh& mesh) {
+  const auto nv = static_cast<std::size_t>(mesh.V.rows());
+  VertexFaces vf;
+  vf.offsets.assign(nv + 1, 0);
+  auto valid = [&](int v) { return v >= 0 && static_cast<std::size_t>(v) < nv; };
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (valid(mesh.F(f, k))) ++vf.offsets[static_cast<std::size_t>(mesh.F(f, k)) + 1];
+  for (std::size_t v = 1; v <= nv; ++v) vf.offsets[v] += vf.offsets[v - 1];
+  vf.faces.resize(static_cast<std::size_t>(vf.offsets.back()));
+  std::vector<int> fill(vf.offsets.begin(), vf.offsets.end() - 1);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (valid(mesh.F(f, k)))
+        vf.faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(mesh.F(f, k))]++)] =
+            static_cast<int>(f);
+  return vf;
+}
+
 }  // namespace fae

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace fae {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kTurnCosine = std::cos(75.0 * std::numbers::pi / 180);
 
 // Where the values of a side lie: the intervals outward from 0, each as its start and end value.
 struct Span {
@@ -64,7 +66,7 @@ double first_crossing(double alpha, double beta, double gamma, double threshold,
   return best <= length ? best : -1;
 }
 
-FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral) {
+FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral), sound_(neutral), posed_(neutral.V) {
   const Eigen::Index nv = neutral.V.rows(), nf = neutral.F.rows();
   vertex_face_offsets_.assign(static_cast<std::size_t>(nv) + 1, 0);
   for (Eigen::Index f = 0; f < nf; ++f)
@@ -105,6 +107,74 @@ CertifiedRange FoldCertifier::certify(const Rule& rule, double search_low, doubl
   CertifiedRange r = rule.kind == RuleKind::displacement
                          ? certify_displacement(rule, faces, search_low, search_high, options.margin)
                          : certify_rotation(rule, faces, search_low, search_high, options);
+  neighbour_test(rule, faces, options, r);
+  for (int v : rule.vertices) slot_[static_cast<std::size_t>(v)] = -1;
+  return r;
+}
+
+void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& faces,
+                                   const FoldOptions& options, CertifiedRange& range) const {
+  if (faces.empty() || options.neighbour_samples <= 0) return;
+  // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
+  std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
+  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
+  auto pose = [&](double F) {
+    interval_coverage(rule, F, coverage);
+    for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
+      const int v = rule.vertices[i];
+      const Eigen::Vector3d p = mesh_.V.row(v).transpose();
+      if (rule.kind == RuleKind::displacement) {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        for (int k = 0; k < rule.intervals(); ++k)
+          if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0)
+            d += c * entry3(rule, static_cast<int>(i), k);
+        posed_.row(v) = (p + d).transpose();
+      } else {
+        double a = 0;
+        for (int k = 0; k < rule.intervals(); ++k)
+          if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0) a += c * rule.entry(i, k, 0);
+        posed_.row(v) = (pivot + Eigen::AngleAxisd(a, axis) * (p - pivot)).transpose();
+      }
+    }
+  };
+  const std::vector<int> tested = sound_.with_neighbours(faces);
+  auto folds_at = [&](double F) {
+    pose(F);
+    return sound_.folds(posed_, tested) > 0;
+  };
+  const int N = options.neighbour_samples;
+  for (int side : {-1, 1}) {
+    double& end = side > 0 ? range.high : range.low;
+    if (end == 0) continue;
+    double good = 0;
+    for (int k = 1; k <= N; ++k) {
+      const double F = end * k / N;
+      if (!folds_at(F)) {
+        good = F;
+        continue;
+      }
+      double bad = F;
+      for (int i = 0; i < 10; ++i) {
+        const double mid = 0.5 * (good + bad);
+        (folds_at(mid) ? bad : good) = mid;
+      }
+      end = good;
+      (side > 0 ? range.face_high : range.face_low) = -1;
+      (side > 0 ? range.neighbour_high : range.neighbour_low) = true;
+      break;
+    }
+  }
+  for (int v : rule.vertices) posed_.row(v) = mesh_.V.row(v);
+}
+
+CertifiedRange FoldCertifier::certify(const Rule& rule, const std::vector<int>& faces, double search_low,
+                                      double search_high, const FoldOptions& options) const {
+  for (std::size_t i = 0; i < rule.vertices.size(); ++i)
+    slot_[static_cast<std::size_t>(rule.vertices[i])] = static_cast<int>(i);
+  CertifiedRange r = rule.kind == RuleKind::displacement
+                         ? certify_displacement(rule, faces, search_low, search_high, options.margin)
+                         : certify_rotation(rule, faces, search_low, search_high, options);
+  neighbour_test(rule, faces, options, r);
   for (int v : rule.vertices) slot_[static_cast<std::size_t>(v)] = -1;
   return r;
 }
@@ -209,7 +279,12 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
         P[static_cast<std::size_t>(k)] = pivot + Eigen::AngleAxisd(a, axis) * (p - pivot);
       }
       const Eigen::Vector3d n = Eigen::AngleAxisd(mean, axis) * c0.normalized();
-      if (n.dot((P[1] - P[0]).cross(P[2] - P[0])) <= options.margin * c0.norm()) return f;
+      const Eigen::Vector3d cross = (P[1] - P[0]).cross(P[2] - P[0]);
+      // Its margin against its normal turned with it, and its normal within 75 degrees of where it
+      // was at neutral (head-room for the head's turn and the FAPs sent with it).
+      if (n.dot(cross) <= options.margin * c0.norm() ||
+          c0.dot(cross) <= kTurnCosine * c0.norm() * cross.norm())
+        return f;
     }
     return -1;
   };

@@ -1,11 +1,15 @@
 #include "fae/rules/joint_limit.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <span>
 
 #include "fae/core/fap_table.hpp"
+#include "fae/core/working_range.hpp"
+#include "fae/mesh/mesh_topology.hpp"
 
 namespace fae {
 namespace {
@@ -19,21 +23,6 @@ bool meet(const std::vector<int>& a, const std::vector<int>& b) {
     a[i] < b[j] ? ++i : ++j;
   }
   return false;
-}
-
-// The rule on those of its vertices in `keep` (sorted) only.
-Rule restrict_to(const Rule& r, const std::vector<std::int32_t>& keep) {
-  Rule out = r;
-  out.vertices.clear();
-  out.table.clear();
-  const std::size_t stride = r.vertex_stride();
-  for (std::size_t i = 0; i < r.vertices.size(); ++i)
-    if (std::binary_search(keep.begin(), keep.end(), r.vertices[i])) {
-      out.vertices.push_back(r.vertices[i]);
-      out.table.insert(out.table.end(), r.table.begin() + std::ptrdiff_t(i * stride),
-                       r.table.begin() + std::ptrdiff_t((i + 1) * stride));
-    }
-  return out;
 }
 
 }  // namespace
@@ -79,125 +68,162 @@ void JointLimits::apply(const Triple& t, std::array<double*, 3> v) noexcept {
   for (std::size_t i = 0; i < 3; ++i) *v[i] = x[i] * allowed / hi;
 }
 
-JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh, const JointOptions& o) {
+Rule as_displacement(const Rule& rule, const Mesh& neutral) {
+  if (rule.kind == RuleKind::displacement) return rule;
+  Rule out;
+  out.fap = rule.fap;
+  out.kind = RuleKind::displacement;
+  out.stage = rule.stage;
+  out.vertices = rule.vertices;
+  out.low = rule.low;
+  out.high = rule.high;
+  // Its borders, every one when they are few, else about kMaxIntervals of them evenly picked (0 and
+  // the outer ones always): an eyelid's turn is tabulated in up to thousands of steps.
+  constexpr std::size_t kMaxIntervals = 64;
+  const std::size_t step = std::max<std::size_t>(1, rule.borders.size() / kMaxIntervals);
+  const auto zero = static_cast<std::size_t>(std::find(rule.borders.begin(), rule.borders.end(), 0.0f) -
+                                             rule.borders.begin());
+  for (std::size_t j = 0; j < rule.borders.size(); ++j)
+    if (j % step == zero % step || j == 0 || j + 1 == rule.borders.size())
+      out.borders.push_back(rule.borders[j]);
+  const int K = out.intervals();
+  out.table.assign(rule.vertices.size() * static_cast<std::size_t>(K) * 3, 0.0f);
+  // Each vertex's angle at each border, and the chord between its places at an interval's ends.
+  std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
+  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
+  std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
+  for (std::size_t j = 0; j < out.borders.size(); ++j) {
+    interval_coverage(rule, out.borders[j], coverage);
+    for (std::size_t i = 0; i < rule.vertices.size(); ++i)
+      for (int k = 0; k < rule.intervals(); ++k)
+        angle[j][i] += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
+  }
+  for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
+    const Eigen::Vector3d p = neutral.V.row(rule.vertices[i]).transpose() - pivot;
+    for (int k = 0; k < K; ++k) {
+      const auto ku = static_cast<std::size_t>(k);
+      const double width = out.borders[ku + 1] - out.borders[ku];
+      if (!(width > 0)) continue;
+      const Eigen::Vector3d chord =
+          (Eigen::AngleAxisd(angle[ku + 1][i], axis) * p - Eigen::AngleAxisd(angle[ku][i], axis) * p) / width;
+      for (int c = 0; c < 3; ++c)
+        out.table[(i * static_cast<std::size_t>(K) + ku) * 3 + static_cast<std::size_t>(c)] =
+            static_cast<float>(chord[c]);
+    }
+  }
+  return out;
+}
+
+Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates,
+               const std::vector<std::int32_t>* keep) {
+  Rule out;
+  out.kind = RuleKind::displacement;
+  out.stage = RuleStage::local;
+  // Where any rule's value crosses one of its borders.
+  std::vector<double> t{0.0, 1.0};
+  for (std::size_t i = 0; i < rules.size(); ++i)
+    if (rates[i] != 0)
+      for (float b : rules[i]->borders)
+        if (const double x = b / rates[i]; x > 0 && x < 1) t.push_back(x);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  out.borders.assign(t.begin(), t.end());
+  for (const Rule* r : rules)
+    for (std::int32_t v : r->vertices)
+      if (!keep || std::binary_search(keep->begin(), keep->end(), v)) out.vertices.push_back(v);
+  std::sort(out.vertices.begin(), out.vertices.end());
+  out.vertices.erase(std::unique(out.vertices.begin(), out.vertices.end()), out.vertices.end());
+  const std::size_t K = t.size() - 1;
+  out.table.assign(out.vertices.size() * K * 3, 0.0f);
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const Rule& r = *rules[i];
+    for (std::size_t k = 0; k < K; ++k) {
+      const double value = rates[i] * 0.5 * (t[k] + t[k + 1]);
+      const int j = std::clamp(
+          static_cast<int>(std::upper_bound(r.borders.begin(), r.borders.end(), value) - r.borders.begin()) -
+              1,
+          0, r.intervals() - 1);
+      for (std::size_t q = 0; q < r.vertices.size(); ++q) {
+        const auto it = std::lower_bound(out.vertices.begin(), out.vertices.end(), r.vertices[q]);
+        if (it == out.vertices.end() || *it != r.vertices[q]) continue;
+        const auto at = static_cast<std::size_t>(it - out.vertices.begin());
+        for (int c = 0; c < 3; ++c)
+          out.table[(at * K + k) * 3 + static_cast<std::size_t>(c)] +=
+              static_cast<float>(rates[i] * r.entry(q, j, c));
+      }
+    }
+  }
+  out.low = 0;
+  out.high = 1;
+  return out;
+}
+
+JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifier& certifier) {
   JointLimits out;
-  // Per FAP: its rules; usable when none is in the head stage (the jaw's turn of the chin, in the
-  // rigid-parts stage, is swept as the animator runs it: before the local displacements).
-  std::array<std::vector<const Rule*>, kFapCount + 1> of;
-  std::array<bool, kFapCount + 1> usable{}, turns_a_part{};
-  usable.fill(true);
-  for (const Rule& r : rules) {
-    of[static_cast<std::size_t>(r.fap)].push_back(&r);
-    if (r.stage == RuleStage::head) usable[static_cast<std::size_t>(r.fap)] = false;
-    if (r.stage == RuleStage::rigid_parts) turns_a_part[static_cast<std::size_t>(r.fap)] = true;
-  }
-  std::array<std::vector<std::int32_t>, kFapCount + 1> vertices;
+  const Mesh& mesh = certifier.mesh();
+  const VertexFaces vf = vertex_faces(mesh);
+  // Per FAP: its rule as a displacement (one rule a FAP; a turn as the path through its tabulated
+  // angles), but the head's, and the faces it moves.
+  std::vector<Rule> moved;
+  moved.reserve(rules.size());
+  for (const Rule& r : rules)
+    if (r.stage != RuleStage::head) moved.push_back(as_displacement(r, mesh));
+  std::array<const Rule*, kFapCount + 1> of{};
+  for (const Rule& r : moved) of[static_cast<std::size_t>(r.fap)] = &r;
+  std::array<std::vector<int>, kFapCount + 1> faces;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-    auto& v = vertices[static_cast<std::size_t>(n)];
-    for (const Rule* r : of[static_cast<std::size_t>(n)])
-      v.insert(v.end(), r->vertices.begin(), r->vertices.end());
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    if (v.empty()) usable[static_cast<std::size_t>(n)] = false;
+    const Rule* r = of[static_cast<std::size_t>(n)];
+    if (!r) continue;
+    auto& f = faces[static_cast<std::size_t>(n)];
+    for (int v : r->vertices)
+      for (int x : vf.of(v)) f.push_back(x);
+    std::sort(f.begin(), f.end());
+    f.erase(std::unique(f.begin(), f.end()), f.end());
   }
-  auto range = [&](int n) {
-    const auto [lo, hi] = exact_range(rules, n);
-    const double cap = 2 * fap_info(n).default_range_fapu();  // as far as the sound range sweeps
-    return std::array<double, 2>{std::max(lo, -cap), std::min(hi, cap)};
-  };
-
-  std::array<std::vector<int>, kFapCount + 1> touched_faces, touched_edges;
-  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n)
-    if (usable[static_cast<std::size_t>(n)])
-      mesh.touched(vertices[static_cast<std::size_t>(n)], touched_faces[static_cast<std::size_t>(n)],
-                   touched_edges[static_cast<std::size_t>(n)]);
-  const MatrixX3d& V0 = mesh.mesh().V;
-  MatrixX3d P = V0, S = V0;
-  std::vector<int> faces, edges, pair_faces, pair_edges;
-  std::vector<std::int32_t> ring;
-  std::vector<std::vector<Rule>> local(3);  // the FAPs' rules cut down to `ring`
-  // What a set of FAPs can break together and not fewer of them (each is sound alone within its
-  // exact range, and each pair within its joint): the faces and edges that all of them move. Their
-  // rules are cut down to the vertices those faces' fold test reads.
-  auto gather = [&](std::span<const int> faps) {
-    faces = touched_faces[std::size_t(faps[0])];
-    edges = touched_edges[std::size_t(faps[0])];
-    for (std::size_t i = 1; i < faps.size(); ++i) {
-      const auto &fi = touched_faces[std::size_t(faps[i])], &ei = touched_edges[std::size_t(faps[i])];
-      pair_faces.clear();
-      pair_edges.clear();
-      std::set_intersection(faces.begin(), faces.end(), fi.begin(), fi.end(), std::back_inserter(pair_faces));
-      std::set_intersection(edges.begin(), edges.end(), ei.begin(), ei.end(), std::back_inserter(pair_edges));
-      faces.swap(pair_faces);
-      edges.swap(pair_edges);
-    }
-    if (faces.empty() && edges.empty()) return false;
-    mesh.ring_vertices(faces, ring);
-    for (const auto& e : edges)
-      for (int v : mesh.edges()[static_cast<std::size_t>(e)]) ring.push_back(v);
-    std::sort(ring.begin(), ring.end());
-    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-    for (std::size_t i = 0; i < faps.size(); ++i) {
-      local[i].clear();
-      for (const Rule* r : of[static_cast<std::size_t>(faps[i])]) local[i].push_back(restrict_to(*r, ring));
-    }
-    return true;
-  };
-  // How far out along the ray t * ends (t in [0, 1]) the FAPs stay sound together, as the
-  // animator's local stage moves them (each rule's displacement from the neutral, added up):
-  // 1 when the whole ray is sound, else the margin's part of its sound start.
-  auto reach = [&](std::span<const int> faps, std::span<const double> ends) {
-    auto sound = [&](double t) {
-      for (int v : ring) P.row(v) = V0.row(v);
-      for (std::size_t i = 0; i < faps.size(); ++i)
-        for (const Rule& r : local[i])
-          if (r.stage == RuleStage::rigid_parts) apply_rule_reference(r, t * ends[i], P);
-      for (std::size_t i = 0; i < faps.size(); ++i)
-        for (const Rule& r : local[i]) {
-          if (r.stage != RuleStage::local) continue;
-          apply_rule_reference(r, t * ends[i], S);
-          for (int v : r.vertices) {
-            P.row(v) += S.row(v) - V0.row(v);
-            S.row(v) = V0.row(v);
-          }
-        }
-      return mesh.folds(P, faces) == 0 && mesh.strain(P, edges) <= o.max_strain;
-    };
-    double good = 0, bad = 0;
-    for (int k = 1; k <= o.samples; ++k) {
-      const double t = double(k) / o.samples;
-      if (!sound(t)) {
-        bad = t;
-        break;
-      }
-      good = t;
-    }
-    if (bad > 0)
-      for (int k = 0; k < o.refinements; ++k) {
-        const double mid = 0.5 * (good + bad);
-        (sound(mid) ? good : bad) = mid;
-      }
-    for (int v : ring) P.row(v) = V0.row(v);
-    return bad == 0 ? 1.0f : static_cast<float>(o.margin * good);
-  };
   auto end_of = [&](int n, bool positive) {
-    const auto r = range(n);
-    return positive ? r[1] : r[0];
+    const WorkingRange& w = working_range(n);
+    return positive ? w.high : w.low;
+  };
+  // What FAPs can fold together and not fewer of them: the faces all of them move, and those
+  // faces' vertices.
+  std::vector<int> common, scratch;
+  std::vector<std::int32_t> keep;
+  auto gather = [&](std::span<const int> faps) {
+    common = faces[static_cast<std::size_t>(faps[0])];
+    for (std::size_t i = 1; i < faps.size(); ++i) {
+      const auto& fi = faces[static_cast<std::size_t>(faps[i])];
+      scratch.clear();
+      std::set_intersection(common.begin(), common.end(), fi.begin(), fi.end(), std::back_inserter(scratch));
+      common.swap(scratch);
+    }
+    keep.clear();
+    for (int f : common)
+      for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
+    std::sort(keep.begin(), keep.end());
+    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    return !common.empty();
+  };
+  // How far out along the ray t * ends (t in [0, 1]) the FAPs' rules together keep those faces.
+  auto reach = [&](std::span<const int> faps, std::span<const double> ends) {
+    std::array<const Rule*, 3> rs{};
+    for (std::size_t i = 0; i < faps.size(); ++i) rs[i] = of[static_cast<std::size_t>(faps[i])];
+    const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, &keep);
+    FoldOptions options;
+    options.neighbour_samples = 4;  // a ray is a short path; the pairs' rays are many
+    return static_cast<float>(std::clamp(certifier.certify(ray, common, 0, 1, options).high, 0.0, 1.0));
   };
 
-  // Pairs whose domains share a face.
   std::array<std::array<bool, kFapCount + 1>, kFapCount + 1> meets{}, limited{};
   for (int a = kFirstLowLevelFap; a <= kFapCount; ++a)
     for (int b = a + 1; b <= kFapCount; ++b) {
-      if (!usable[static_cast<std::size_t>(a)] || !usable[static_cast<std::size_t>(b)]) continue;
-      if (!meet(touched_faces[static_cast<std::size_t>(a)], touched_faces[static_cast<std::size_t>(b)]))
+      if (!of[std::size_t(a)] || !of[std::size_t(b)] || !meet(faces[std::size_t(a)], faces[std::size_t(b)]))
         continue;
       meets[std::size_t(a)][std::size_t(b)] = meets[std::size_t(b)][std::size_t(a)] = true;
       JointLimits::Joint j;
       j.a = a;
       j.b = b;
-      const auto ra = range(a), rb = range(b);
-      j.a_low = ra[0], j.a_high = ra[1], j.b_low = rb[0], j.b_high = rb[1];
+      j.a_low = end_of(a, false), j.a_high = end_of(a, true);
+      j.b_low = end_of(b, false), j.b_high = end_of(b, true);
       bool any = false;
       const int faps[] = {a, b};
       gather(faps);
@@ -216,27 +242,20 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& m
         limited[std::size_t(a)][std::size_t(b)] = limited[std::size_t(b)][std::size_t(a)] = true;
       }
     }
-  // Triples whose domains move a face or an edge in common and of which one pair at least is
-  // limited already, along each octant's diagonal; the jaw (it meets most of the lower face's FAPs
-  // over the whole lower face) only in pairs.
+  // Triples whose pairs are all limited, along each octant's diagonal.
   for (int a = kFirstLowLevelFap; a <= kFapCount; ++a)
     for (int b = a + 1; b <= kFapCount; ++b) {
-      if (!meets[std::size_t(a)][std::size_t(b)] || turns_a_part[std::size_t(a)] ||
-          turns_a_part[std::size_t(b)])
-        continue;
+      if (!meets[std::size_t(a)][std::size_t(b)]) continue;
       for (int c = b + 1; c <= kFapCount; ++c) {
-        if (turns_a_part[std::size_t(c)] || !meets[std::size_t(a)][std::size_t(c)] ||
-            !meets[std::size_t(b)][std::size_t(c)] ||
+        if (!meets[std::size_t(a)][std::size_t(c)] || !meets[std::size_t(b)][std::size_t(c)] ||
             limited[std::size_t(a)][std::size_t(b)] + limited[std::size_t(a)][std::size_t(c)] +
                     limited[std::size_t(b)][std::size_t(c)] <
-                1)
+                3)
           continue;
         JointLimits::Triple t;
         t.fap = {a, b, c};
-        for (int i = 0; i < 3; ++i) {
-          const auto r = range(t.fap[std::size_t(i)]);
-          t.low[std::size_t(i)] = r[0], t.high[std::size_t(i)] = r[1];
-        }
+        for (std::size_t i = 0; i < 3; ++i)
+          t.low[i] = end_of(t.fap[i], false), t.high[i] = end_of(t.fap[i], true);
         if (!gather(t.fap)) continue;
         bool any = false;
         for (int octant = 0; octant < 8; ++octant) {

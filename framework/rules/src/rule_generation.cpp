@@ -3,14 +3,16 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <span>
 
 #include "fae/core/working_range.hpp"
 #include "fae/mesh/mesh_topology.hpp"
 #include "fae/model/semantics.hpp"
 #include "fae/rules/fold_certificate.hpp"
 #include "fae/rules/movement.hpp"
-#include "fae/rules/sound_range.hpp"
+#include "fae/rules/reach.hpp"
 #include "fae/rules/weight_families.hpp"
 #include "fae/rules/weighting.hpp"
 
@@ -87,6 +89,29 @@ void add_lid_followers(const FaceModel& model, int fap, const std::vector<int>& 
     domain.push_back(v);
     weights.push_back(static_cast<float>(t * t * (3 - 2 * t)));
   }
+}
+
+// The vertices a FAP's reach may not take across a hard contour: the other lip's domains for a lip
+// FAP (the jaw and chin count as the lower lip), the eye's other lid for a lid, less the FAP's own
+// domain.
+std::vector<int> across_contour(const FaceModel& model, int fap) {
+  static constexpr int kUpper[] = {4, 8, 9, 17, 51, 55, 56}, kLower[] = {3, 5, 10, 11, 16, 18, 52, 57, 58};
+  static constexpr int kLids[][1] = {{21}, {22}, {19}, {20}};
+  auto in = [](int n, std::span<const int> set) { return std::find(set.begin(), set.end(), n) != set.end(); };
+  std::span<const int> others;
+  if (in(fap, kUpper)) others = kLower;
+  if (in(fap, kLower)) others = kUpper;
+  if (fap >= 19 && fap <= 22) others = kLids[fap - 19];
+  std::vector<int> out;
+  for (int n : others)
+    if (n != 3 && n != 18)  // the jaw and chin reach only below; their domains do not bound the upper lip
+      for (int v : model.fap[static_cast<std::size_t>(n)].domain) out.push_back(v);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  const auto& own = model.fap[static_cast<std::size_t>(fap)].domain;
+  std::vector<int> kept;
+  std::set_difference(out.begin(), out.end(), own.begin(), own.end(), std::back_inserter(kept));
+  return kept;
 }
 
 Expected<void> check_rule(const Rule& r, int fap, const std::string& movement, std::size_t vertex_count) {
@@ -183,13 +208,58 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   set.fapu = *fapu;
   set.vertex_count = static_cast<std::size_t>(model.mesh.V.rows());
   const VertexAdjacency adjacency = vertex_adjacency(model.mesh);
-  std::unique_ptr<SoundMesh> sound_mesh;
-  if (options.hold_unsound) sound_mesh = std::make_unique<SoundMesh>(model.mesh);
   std::map<std::string, std::unique_ptr<Movement>> movements;
   std::map<std::string, std::unique_ptr<Weighting>> weightings;
   std::vector<Rule> rules;
 
-  // Pass 1: every FAP's weights; then families of FAPs share where their domains overlap.
+  auto movement_of = [&](int n) {
+    const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
+    std::string id = s.movement;
+    if (auto it = options.movement.find(n); it != options.movement.end()) id = it->second;
+    if (id.empty() && fap_rule(n)) id = fap_rule(n)->movement;
+    return id;
+  };
+  auto movement = [&](int n, const std::string& id) -> Expected<Movement*> {
+    auto& m = movements[id];
+    if (!m) {
+      auto created = registry.create<Movement>(id);
+      if (!created) return created.error().with_context(fmt::format("FAP {} {}", n, fap_info(n).name));
+      m = std::move(*created);
+    }
+    return m.get();
+  };
+  auto make_rule = [&](int n, const std::string& id, const std::vector<int>& domain,
+                       const std::vector<float>& weights) -> Expected<Rule> {
+    const FapInfo& info = fap_info(n);
+    auto m = movement(n, id);
+    if (!m) return m.error();
+    const int fp_vertex = model.vertex_of(info.feature_point);
+    const MovementInput in{model,
+                           adjacency,
+                           *fapu,
+                           info,
+                           model.mesh.V.row(fp_vertex).transpose(),
+                           movement_pivot(model, n, id),
+                           domain,
+                           weights,
+                           model.fap[static_cast<std::size_t>(n)].params};
+    auto rule = (*m)->generate(in);
+    if (!rule) return rule.error().with_context(fmt::format("FAP {} {}: movement {}", n, info.name, id));
+    rule->fap = n;
+    if (auto ok = check_rule(*rule, n, id, set.vertex_count); !ok) return ok.error();
+    return rule;
+  };
+
+  // Where reach() may not take a FAP: the rigid parts, and across a hard contour.
+  const ReachMesh reach_mesh(model.mesh);
+  std::vector<char> on_body(set.vertex_count, 0);
+  for (const RigidPart& b : model.rigid_parts)
+    for (int v : b.vertices) on_body[static_cast<std::size_t>(v)] = 1;
+
+  // Pass 1: every FAP's weights; families of FAPs share where their domains overlap; then each is
+  // carried as far as its working range needs (fae/rules/reach.hpp).
+  std::array<bool, kFapCount + 1> weighted{};
+  std::array<std::vector<int>, kFapCount + 1> all_domains;
   std::array<std::vector<float>, kFapCount + 1> all_weights;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
@@ -204,38 +274,60 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
                                                                 : kDefaultWeighting;
 
     // Weights: the weighting plugin's, 1 for a rigid body, the neck fall-off for the head.
+    std::vector<int>& domain = all_domains[static_cast<std::size_t>(n)];
     std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
+    domain = s.domain;
     weights.assign(s.domain.size(), 1.0f);
-    if (is_head_rotation(n)) {
-      weights = neck_falloff(model, s.domain);
-    } else if (!is_rigid_body(model, s.domain)) {
-      auto& w = weightings[weighting_id];
-      if (!w) {
-        auto created = registry.create<Weighting>(weighting_id);
-        if (!created) return created.error().with_context(fmt::format("FAP {} {}", n, info.name));
-        w = std::move(*created);
-      }
-      const WeightingInput in{model.mesh, adjacency, n, fp_vertex, s.domain, s.bounds, s.params};
-      if (auto r = w->compute(in, weights); !r)
-        return r.error().with_context(fmt::format("FAP {} {}: weighting {}", n, info.name, weighting_id));
-      keep_midline(model, n, fp_vertex, s.domain, weights);
+    if (is_head_rotation(n) || is_rigid_body(model, s.domain)) {
+      if (is_head_rotation(n)) weights = neck_falloff(model, s.domain);
+      continue;
     }
+    auto& w = weightings[weighting_id];
+    if (!w) {
+      auto created = registry.create<Weighting>(weighting_id);
+      if (!created) return created.error().with_context(fmt::format("FAP {} {}", n, info.name));
+      w = std::move(*created);
+    }
+    const WeightingInput in{model.mesh, adjacency, n, fp_vertex, s.domain, s.bounds, s.params};
+    if (auto r = w->compute(in, weights); !r)
+      return r.error().with_context(fmt::format("FAP {} {}: weighting {}", n, info.name, weighting_id));
+    keep_midline(model, n, fp_vertex, s.domain, weights);
+    if (n == 3) carry_lower_lip(model, s.domain, weights);
+    weighted[static_cast<std::size_t>(n)] = true;
   }
-  share_families(model, all_weights);
+  share_families(model, all_domains, all_weights);
+  // Then each weighted FAP's weights raised until no face folds at its working range's ends.
+  for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {
+    if (!weighted[static_cast<std::size_t>(n)]) continue;
+    const FapInfo& info = fap_info(n);
+    const int fp_vertex = model.vertex_of(info.feature_point);
+    std::vector<int>& domain = all_domains[static_cast<std::size_t>(n)];
+    std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
+    // The movement's whole effect at the working range's ends, read from the rule these weights
+    // make at its feature point; then the weights raised until no face folds there.
+    const std::string id = movement_of(n);
+    auto first = make_rule(n, id, domain, weights);
+    if (!first) return first.error();
+    const WorkingRange& range = working_range(n);
+    const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
+    const std::vector<ReachEnd> ends =
+        reach_ends(*first, fp_vertex, fp, std::max(range.low, double(first->low)),
+                   std::min(range.high, double(first->high)));
+    const std::vector<int> excluded = across_contour(model, n);
+    const ReachRegion region{on_body, excluded, fp, max_reach_es(n) * fapu->es0};
+    ReachOptions ro;
+    ro.margin = options.reach_margin;
+    set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
+  }
 
   // Pass 2: each FAP's rule from its weighted domain.
+  const FoldCertifier certifier(model.mesh);
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
     if (!s.defined || s.domain.empty()) continue;
-    const FapInfo& info = fap_info(n);
-    const int fp_vertex = model.vertex_of(info.feature_point);
-    std::string movement_id = s.movement;
-    if (auto it = options.movement.find(n); it != options.movement.end()) movement_id = it->second;
-    if (movement_id.empty() && fap_rule(n)) movement_id = fap_rule(n)->movement;
+    std::vector<int> domain = all_domains[static_cast<std::size_t>(n)];
     std::vector<float> weights = all_weights[static_cast<std::size_t>(n)];
-    if (n == 3) carry_lower_lip(model, s.domain, weights);
     // Bodies the FAP carries move with it in full.
-    std::vector<int> domain = s.domain;
     for (const std::string& carried : s.carries) {
       const RigidPart* body = model.rigid_part(carried);
       if (!body) continue;
@@ -245,71 +337,56 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
           weights.push_back(1.0f);
         }
     }
-
     // An eyeball thrust carries its lids: a lid vertex moves with the ball in full where it
     // lies on it and less further out, to nothing at 3 radii from its centre.
-    if (is_eyeball_thrust(n) && is_rigid_body(model, s.domain))
-      add_lid_followers(model, n, s.domain, domain, weights);
+    const bool thrust = is_eyeball_thrust(n) && is_rigid_body(model, s.domain);
+    if (thrust) add_lid_followers(model, n, s.domain, domain, weights);
 
-    auto& m = movements[movement_id];
-    if (!m) {
-      auto created = registry.create<Movement>(movement_id);
-      if (!created) return created.error().with_context(fmt::format("FAP {} {}", n, info.name));
-      m = std::move(*created);
+    auto rule = make_rule(n, movement_of(n), domain, weights);
+    if (!rule) return rule.error();
+    if (thrust && options.reach) {
+      // The lids a thrust carries are skin: their weights are carried as a weighted FAP's are.
+      const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
+      const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
+      const WorkingRange& range = working_range(n);
+      const std::vector<ReachEnd> ends =
+          reach_ends(*rule, fp_vertex, fp, std::max(range.low, double(rule->low)),
+                     std::min(range.high, double(rule->high)));
+      const ReachRegion region{on_body, {}, fp, max_reach_es(n) * fapu->es0};
+      ReachOptions ro;
+      ro.margin = options.reach_margin;
+      set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
+      rule = make_rule(n, movement_of(n), domain, weights);
+      if (!rule) return rule.error();
     }
-    const MovementInput in{model,
-                           adjacency,
-                           *fapu,
-                           info,
-                           model.mesh.V.row(fp_vertex).transpose(),
-                           movement_pivot(model, n, movement_id),
-                           domain,
-                           weights,
-                           s.params};
-    auto rule = m->generate(in);
-    if (!rule)
-      return rule.error().with_context(fmt::format("FAP {} {}: movement {}", n, info.name, movement_id));
-    rule->fap = n;
-    if (auto ok = check_rule(*rule, n, movement_id, set.vertex_count); !ok) return ok.error();
-    if (sound_mesh) {
-      SoundRangeOptions so;
-      // Twice the default range is swept (streams send more than the default: the corpus has
-      // depress_chin at -793 of 420); the rule holds beyond what was swept.
-      so.range = 2 * info.default_range_fapu();
-      so.max_strain = options.max_strain;
-      const auto sound = sound_range(*rule, *sound_mesh, so);
-      const double k = options.sound_margin;
-      auto end = [&](double sound_end) {
-        return sound_end == 0 || std::abs(sound_end) >= so.range ? sound_end : k * sound_end;
-      };
-      hold_outside(*rule, std::max(rule->low, static_cast<float>(end(sound[0]))),
-                   std::min(rule->high, static_cast<float>(end(sound[1]))));
-    } else {
-      hold_outside(*rule, rule->low, rule->high);
-    }
+    // Its certificate, searched over twice the working range.
+    const WorkingRange& range = working_range(n);
+    set.certified[static_cast<std::size_t>(n)] = certifier.certify(*rule, 2 * range.low, 2 * range.high);
     rules.push_back(std::move(*rule));
     ++set.count[static_cast<std::size_t>(n)];
   }
-  // The certificate of every rule as it will run (a report: the sweeps above decide where rules hold).
-  const FoldCertifier certifier(model.mesh);
-  std::array<bool, kFapCount + 1> seen{};
-  for (const Rule& r : rules) {
-    const WorkingRange& range = working_range(r.fap);
-    const CertifiedRange c = certifier.certify(r, 2 * range.low, 2 * range.high);
-    CertifiedRange& fap_c = set.certified[static_cast<std::size_t>(r.fap)];
-    if (!seen[static_cast<std::size_t>(r.fap)]) fap_c = c, seen[static_cast<std::size_t>(r.fap)] = true;
-    if (c.low > fap_c.low) fap_c.low = c.low, fap_c.face_low = c.face_low;
-    if (c.high < fap_c.high) fap_c.high = c.high, fap_c.face_high = c.face_high;
+  // Each rule holds where its certificate ends: exact up to there, no face past the certificate's
+  // margin on either side. Where the reach carried the weights (every FAP, on most heads) that is
+  // beyond the working range; where it could not, the FAP is held inside it (reported by
+  // RuleSet::certified). A FAP and its mirror hold at the same values (the nearer of their ends, the
+  // mirror's turned by its sign), so that the two sides of a face move alike.
+  for (Rule& r : rules) {
+    const CertifiedRange& c = set.certified[static_cast<std::size_t>(r.fap)];
+    double low = c.low, high = c.high;
+    const FapMirror m = fap_mirror(r.fap);
+    if (m.fap != 0 && set.count[static_cast<std::size_t>(m.fap)] > 0) {
+      const CertifiedRange& o = set.certified[static_cast<std::size_t>(m.fap)];
+      const double a = m.sign * o.low, b = m.sign * o.high;
+      low = std::max(low, std::min(a, b));
+      high = std::min(high, std::max(a, b));
+    }
+    hold_outside(r, static_cast<float>(low), static_cast<float>(high));
   }
   std::stable_sort(rules.begin(), rules.end(),
                    [](const Rule& a, const Rule& b) { return a.stage < b.stage; });
   set.rules = std::move(rules);
+  set.joints = make_joint_limits(set.rules, certifier);
   if (options.lip_contact) set.lip_contact = make_lip_contact(model);
-  if (sound_mesh) {
-    JointOptions jo;
-    jo.max_strain = options.max_strain;
-    set.joints = make_joint_limits(set.rules, *sound_mesh, jo);
-  }
   if (options.lid_contact) {
     set.lid_contact = make_lid_contact(model);
     for (LidContact::Eye& e : set.lid_contact.eyes) {

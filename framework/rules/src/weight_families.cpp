@@ -18,7 +18,8 @@ std::span<const std::vector<int>> weight_families() {
   return families;
 }
 
-void share_families(const FaceModel& model, std::array<std::vector<float>, kFapCount + 1>& weights) {
+void share_families(const FaceModel& model, const std::array<std::vector<int>, kFapCount + 1>& domains,
+                    std::array<std::vector<float>, kFapCount + 1>& weights) {
   struct Member {
     int fap;
     Eigen::Vector3d point;
@@ -33,7 +34,7 @@ void share_families(const FaceModel& model, std::array<std::vector<float>, kFapC
     members.clear();
     std::map<int, std::vector<Slot>> at;  // vertex -> the members whose domain holds it
     for (int n : family) {
-      const auto& dom = model.fap[static_cast<std::size_t>(n)].domain;
+      const auto& dom = domains[static_cast<std::size_t>(n)];
       const auto& w = weights[static_cast<std::size_t>(n)];
       const int fpv = model.vertex_of(fap_info(n).feature_point);
       if (dom.empty() || w.size() != dom.size() || fpv < 0) continue;

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
+
+#include "fae/rules/sound_mesh.hpp"
 
 namespace fae {
 namespace {
@@ -57,6 +60,29 @@ double least_area_ratio(const Mesh& mesh, const Rule& rule, double F) {
     least = std::min(least, a / c0.norm());
   }
   return least;
+}
+
+// The largest angle, over the faces that bend (their vertices do not all move alike), between a
+// face's normal at F and its neutral normal, in degrees.
+double most_turn_degrees(const Mesh& mesh, const Rule& rule, double F) {
+  MatrixX3d P = mesh.V;
+  apply_rule_reference(rule, F, P);
+  double most = 0;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    auto at = [&](const MatrixX3d& V, int k) -> Eigen::Vector3d { return V.row(mesh.F(f, k)).transpose(); };
+    const Eigen::Vector3d c0 = (at(mesh.V, 1) - at(mesh.V, 0)).cross(at(mesh.V, 2) - at(mesh.V, 0));
+    const Eigen::Vector3d c1 = (at(P, 1) - at(P, 0)).cross(at(P, 2) - at(P, 0));
+    most =
+        std::max(most, std::acos(std::clamp(c0.normalized().dot(c1.normalized()), -1.0, 1.0)) * 180 / M_PI);
+  }
+  return most;
+}
+
+// The area part of the certificate alone (the neighbour test's samples off).
+FoldOptions area_only() {
+  FoldOptions o;
+  o.neighbour_samples = 0;
+  return o;
 }
 
 // A displacement rule on every vertex: entries per interval drawn at random around `direction`.
@@ -118,7 +144,7 @@ TEST(FoldCertificate, PiecewiseRulesAgreeWithTheDirectMeasurement) {
   for (unsigned seed = 0; seed < 6; ++seed) {
     // Entries of mixed directions: quadratic per interval.
     const Rule r = random_rule(m, {-30, -10, 0, 15, 40}, {0.004, 0.002, 0}, 0.0015, seed);
-    const CertifiedRange c = certifier.certify(r, -200, 200);
+    const CertifiedRange c = certifier.certify(r, -200, 200, area_only());
     for (int side : {-1, 1}) {
       const double end = side > 0 ? c.high : c.low;
       // Everywhere inside the certified range the faces keep the margin...
@@ -149,22 +175,67 @@ TEST(FoldCertificate, ARigidTurnNeverFoldsAndABendingOneIsFoundWhereItFolds) {
     r.table.insert(r.table.end(), {1e-3f, 1e-3f});
   }
   const FoldCertifier certifier(m);
-  const CertifiedRange rigid = certifier.certify(r, -3000, 3000);
+  const CertifiedRange rigid = certifier.certify(r, -3000, 3000, area_only());
   EXPECT_EQ(rigid.low, -3000);
   EXPECT_EQ(rigid.high, 3000);
   // Angles growing with x: the grid bends about the y axis.
   for (Eigen::Index v = 0; v < m.V.rows(); ++v)
     for (int k = 0; k < 2; ++k)
       r.table[static_cast<std::size_t>(2 * v + k)] = static_cast<float>(1e-3 * m.V(v, 0));
-  const CertifiedRange bend = certifier.certify(r, -3000, 3000);
+  const CertifiedRange bend = certifier.certify(r, -3000, 3000, area_only());
   EXPECT_TRUE(bend.high < 3000 || bend.low > -3000);
+  // Within the range every face keeps the margin and stays within 75 degrees of its neutral
+  // normal; just past an end that ends inside the search, one of the two no longer holds.
   for (int side : {-1, 1}) {
     const double end = side > 0 ? bend.high : bend.low;
-    for (int s = 1; s <= 100; ++s) EXPECT_GT(least_area_ratio(m, r, end * s / 100.0), 0.2 - 1e-6);
+    for (int s = 1; s <= 100; ++s) {
+      EXPECT_GT(least_area_ratio(m, r, end * s / 100.0), 0.2 - 1e-6);
+      EXPECT_LT(most_turn_degrees(m, r, end * s / 100.0), 75 + 1e-3);
+    }
     if (std::abs(end) < 3000) {
-      EXPECT_LT(least_area_ratio(m, r, end * 1.02), 0.2);
+      EXPECT_TRUE(least_area_ratio(m, r, end * 1.02) < 0.2 || most_turn_degrees(m, r, end * 1.02) > 75)
+          << "side " << side;
     }
   }
+}
+
+// The neighbour test (a face whose normal opposes the sum of its neighbours') is sampled over the
+// range the area allows: a flat face whose three neighbours hang below it at a steep angle; their
+// outer vertices pushed along the turn about their shared edges (which keeps their own area) turn
+// them until their normals' sum opposes the flat face's, long before any face loses its area. The
+// certificate ends there, between its samples.
+TEST(FoldCertificate, TheNeighbourTestNarrowsWhatTheAreaAllows) {
+  Mesh m;
+  m.V.resize(6, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -0.3, -0.9, 1.2, 0.8, -0.9, -0.2, 0.8, -0.9;
+  m.F.resize(4, 3);
+  m.F << 0, 1, 2, 1, 0, 3, 2, 1, 4, 0, 2, 5;
+  // Each outer vertex along -(edge direction x its offset from the edge), 1e-3 a FAP unit.
+  Rule r;
+  r.borders = {-1, 0, 1};
+  r.vertices = {3, 4, 5};
+  const int edge[3][2] = {{1, 0}, {2, 1}, {0, 2}};
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d a = m.V.row(edge[i][0]), b = m.V.row(edge[i][1]), o = m.V.row(3 + i);
+    const Eigen::Vector3d d = -1e-3 * (b - a).normalized().cross(o - a);
+    for (int k = 0; k < 2; ++k) r.table.insert(r.table.end(), {float(d.x()), float(d.y()), float(d.z())});
+  }
+  const FoldCertifier certifier(m);
+  const CertifiedRange area = certifier.certify(r, 0, 3000, area_only());
+  const CertifiedRange both = certifier.certify(r, 0, 3000);
+  EXPECT_LT(both.high, 0.5 * area.high);
+  EXPECT_TRUE(both.neighbour_high);
+  EXPECT_FALSE(area.neighbour_high);
+  const SoundMesh sound(m);
+  const std::vector<int> faces{0, 1, 2, 3};
+  auto folds_at = [&](double F) {
+    MatrixX3d P = m.V;
+    apply_rule_reference(r, F, P);
+    return sound.folds(P, faces);
+  };
+  EXPECT_EQ(folds_at(0.5 * both.high), 0);
+  EXPECT_EQ(folds_at(0.999 * both.high), 0);
+  EXPECT_GT(folds_at(1.05 * both.high), 0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The working-range table was made from the shared corpus: its corpus columns are the furthest
 // values the corpus's files send, read with FAE's own parser (tools/working_ranges.py makes the
-// table from `fae inspect`; this test fails when the two drift apart).
+// table from `fae inspect`; this test fails when the two drift apart). A left/right pair's columns
+// are the pair's together.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +32,17 @@ TEST(WorkingRange, CorpusColumnsAreTheCorpusExtremes) {
       hi[static_cast<std::size_t>(n)] = std::max(hi[static_cast<std::size_t>(n)], u.max);
     }
   }
+  // A mirror pair's columns are both FAPs' together (the right one's values times the sign).
+  auto both = lo, both_hi = hi;
+  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+    const FapMirror m = fap_mirror(n);
+    if (m.fap == 0) continue;
+    const double a = m.sign * lo[static_cast<std::size_t>(m.fap)],
+                 b = m.sign * hi[static_cast<std::size_t>(m.fap)];
+    both[static_cast<std::size_t>(n)] = std::min({lo[static_cast<std::size_t>(n)], a, b});
+    both_hi[static_cast<std::size_t>(n)] = std::max({hi[static_cast<std::size_t>(n)], a, b});
+  }
+  lo = both, hi = both_hi;
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     EXPECT_DOUBLE_EQ(working_range(n).corpus_low, lo[static_cast<std::size_t>(n)]) << "FAP " << n;
     EXPECT_DOUBLE_EQ(working_range(n).corpus_high, hi[static_cast<std::size_t>(n)]) << "FAP " << n;

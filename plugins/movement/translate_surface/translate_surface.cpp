@@ -7,10 +7,14 @@
 //   viewer (n.z >= facing * |n|, default 0.2) reached from the domain through mesh edges, within
 //   the band the domain sweeps; its height S(x, y) is the front-most z of the sheet's triangles
 //   over (x, y);
-//   along each vertex's path S is sampled every sigma/4 (sigma = `smoothing` x the domain's mean
-//   edge length, default 0.25), gaps bridged linearly, held at the last sample beyond the sheet,
-//   smoothed with a Gaussian of width sigma and interpolated with C1 cubics;
-//   each vertex keeps its own offset from the surface: dz_i(F) = S_i(s) - S_i(0), s = w_i F FAPU.
+//   along the feature point's path S is sampled every sigma/4 (sigma = `smoothing` x the domain's
+//   mean edge length, default 0.25), gaps bridged linearly, held at the last sample beyond the
+//   sheet, smoothed with a Gaussian of width sigma and interpolated with C1 cubics: the point
+//   moves by d(F) = (s along the axis, S(s) - S(0) in z), s = F FAPU;
+//   every vertex moves by its weight times that: w_i d(F). The feature point slides on the
+//   surface; the skin around it moves parallel to it, as a translation does, so that a weight
+//   field that keeps a translation from folding (fae/rules/reach.hpp) keeps this one too; skin
+//   over an eyeball is brought forward onto it where the move would take it in (below).
 // Tabulated; stage local.
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -264,40 +268,62 @@ Expected<Rule> make_rule(const MovementInput& in) {
   }
   const FrontSurface surface(mesh.V, std::move(faces), std::max(sigma, size / 256));
 
-  // Each vertex's profile along its path: every sigma / 4, at most 2 x 4096 + 1 samples.
-  std::vector<Profile> profile(n);
-  std::vector<double> rate(n), base(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    rate[i] = double(in.weights[i]) * *unit * in.fap.sign();
-    if (rate[i] == 0) continue;
-    const double reach = std::abs(rate[i]) * tab->range + 3 * sigma;
-    const double step = std::max(sigma / 4, reach / 4096);
-    const int K = static_cast<int>(std::ceil(reach / step));
-    profile[i] =
-        sample_profile(surface, mesh.V.row(in.domain[i]).transpose(), axis, step, K, std::max(sigma, step));
-    base[i] = profile[i].at(0);
-  }
-  auto dz = [&](std::size_t i, double F) {
-    return profile[i].z.empty() ? 0.0 : profile[i].at(rate[i] * F) - base[i];
-  };
+  // The feature point's height profile along its path, every sigma / 4 (at most 2 x 4096 + 1
+  // samples); every vertex moves by its weight times the feature point's displacement.
+  const double point_rate = *unit * in.fap.sign();
+  const double reach = std::abs(point_rate) * tab->range + 3 * sigma;
+  const double step = std::max(sigma / 4, reach / 4096);
+  const int K = static_cast<int>(std::ceil(reach / step));
+  const Profile profile = sample_profile(surface, in.feature_point, axis, step, K, std::max(sigma, step));
+  const double base = profile.at(0);
+  std::vector<double> weight(n);
+  for (std::size_t i = 0; i < n; ++i) weight[i] = double(in.weights[i]);
+  auto dz = [&](double F) { return profile.z.empty() ? 0.0 : profile.at(point_rate * F) - base; };
   auto interval_error = [&](double a, double b) {
+    const double za = dz(a), zb = dz(b);
     double worst = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (profile[i].z.empty()) continue;
-      const double za = dz(i, a), zb = dz(i, b);
-      for (double s : kErrorSamples)
-        worst = std::max(worst, std::abs(za + s * (zb - za) - dz(i, a + s * (b - a))));
-    }
+    for (double s : kErrorSamples)
+      worst = std::max(worst, std::abs(za + s * (zb - za) - dz(a + s * (b - a))));
     return worst;
   };
   const std::vector<double> borders = tabulation_borders(*tab, *unit, interval_error);
 
+  // Skin over an eyeball slides on it: a vertex within 2.5 ball radii of a ball's centre that the
+  // move would take nearer the centre than min(radius, its neutral distance) (and in front of it) is
+  // brought forward in z onto that sphere, its x and y as the move has them (the skin of the lids,
+  // which a brow carries, passes over the ball, not into it).
+  struct Ball {
+    Eigen::Vector3d centre;
+    double radius;
+  };
+  std::vector<Ball> balls;
+  for (const RigidPart& b : in.model.rigid_parts)
+    if ((b.name == "eye_l" || b.name == "eye_r") && !b.vertices.empty())
+      if (const double r = body_radius(mesh, b); r > 0) balls.push_back({b.pivot, r});
+  std::vector<int> ball_of(n, -1);
+  std::vector<double> clearance(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t b = 0; b < balls.size(); ++b) {
+      const double d = (mesh.V.row(in.domain[i]).transpose() - balls[b].centre).norm();
+      if (d < 2.5 * balls[b].radius)
+        ball_of[i] = static_cast<int>(b), clearance[i] = std::min(balls[b].radius, d);
+    }
+
   Rule rule = start_rule(in, RuleKind::displacement, RuleStage::local);
   tabulate(rule, borders, n, [&](double F, std::vector<double>& out) {
+    const double along = point_rate * F, z = dz(F);
     for (std::size_t i = 0; i < n; ++i) {
-      out[3 * i + 0] = axis == 0 ? rate[i] * F : 0.0;
-      out[3 * i + 1] = axis == 1 ? rate[i] * F : 0.0;
-      out[3 * i + 2] = dz(i, F);
+      out[3 * i + 0] = axis == 0 ? weight[i] * along : 0.0;
+      out[3 * i + 1] = axis == 1 ? weight[i] * along : 0.0;
+      out[3 * i + 2] = weight[i] * z;
+      if (ball_of[i] < 0) continue;
+      const Ball& b = balls[static_cast<std::size_t>(ball_of[i])];
+      const Eigen::Vector3d p =
+          mesh.V.row(in.domain[i]).transpose() + Eigen::Vector3d(out[3 * i], out[3 * i + 1], out[3 * i + 2]);
+      const Eigen::Vector3d r = p - b.centre;
+      const double c2 = clearance[i] * clearance[i], across = r.x() * r.x() + r.y() * r.y();
+      if (r.squaredNorm() >= c2 || across >= c2 || r.z() < 0) continue;
+      out[3 * i + 2] += b.centre.z() + std::sqrt(c2 - across) - p.z();
     }
   });
   return finished(kId, in, std::move(rule));

@@ -88,20 +88,26 @@ TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
   }
 }
 
-TEST(TranslateSurface, DomainStaysCloserToTheSurfaceThanAStraightMove) {
+// The skin around the feature point moves parallel to it: each vertex by its weight times the
+// feature point's displacement (but where the eyeballs lift it: not in this domain's part above
+// them, so every vertex is checked against the law or against the ball it is lifted onto).
+TEST(TranslateSurface, DomainMovesParallelToTheFeaturePoint) {
   const FaceModel& m = head();
-  const Case c = head_case(33);
+  const Case c = head_case(35);
   auto surface = plugin()->generate(c.input());
-  auto straight = make(builtin_descriptor_translate_axis())->generate(c.input());
-  ASSERT_TRUE(surface && straight);
+  ASSERT_TRUE(surface) << surface.error().message;
+  const int fv = m.vertex_of(fap_info(35).feature_point);
   for (double F : {-150.0, 200.0}) {
-    const MatrixX3d Vs = applied(*surface, F, m.mesh.V), Va = applied(*straight, F, m.mesh.V);
-    double sum_s = 0, sum_a = 0;
-    for (int v : c.domain) {
-      sum_s += distance_to_surface(m.mesh, Vs.row(v).transpose(), skin_faces());
-      sum_a += distance_to_surface(m.mesh, Va.row(v).transpose(), skin_faces());
+    const MatrixX3d V = applied(*surface, F, m.mesh.V);
+    const Eigen::Vector3d d = (V.row(fv) - m.mesh.V.row(fv)).transpose();
+    for (std::size_t i = 0; i < c.domain.size(); ++i) {
+      const int v = c.domain[i];
+      const Eigen::Vector3d got = (V.row(v) - m.mesh.V.row(v)).transpose();
+      const Eigen::Vector3d want = double(c.weights[i]) * d;
+      EXPECT_NEAR(got.x(), want.x(), 1e-9) << "vertex " << v << " F = " << F;
+      EXPECT_NEAR(got.y(), want.y(), 1e-9) << "vertex " << v << " F = " << F;
+      EXPECT_GE(got.z(), want.z() - 1e-9) << "vertex " << v << " F = " << F;  // lifted, never sunk
     }
-    EXPECT_LT(sum_s, 0.25 * sum_a) << "F = " << F;
   }
 }
 
@@ -130,10 +136,10 @@ TEST(TranslateSurface, WeightsAndOtherVertices) {
   }
 }
 
-TEST(TranslateSurface, HandMadeDomeStaysOnTheDome) {
+TEST(TranslateSurface, HandMadeDomeCarriesItsPatchAlongThePointsPath) {
   // A dome z = sqrt(R^2 - x^2 - y^2) - R, R = 60, on a 2 mm grid; the domain is a patch near the
-  // middle, 4.1 at its centre; ENS0 = 48 mm as on a face. Moving it 10 mm up or down must keep
-  // every vertex on the dome.
+  // middle, 4.1 at its centre, all of weight 1; ENS0 = 48 mm as on a face. Moved 10 mm up or down,
+  // 4.1 stays on the dome and the patch moves with it as one.
   const double R = 60;
   auto dome = [R](double x, double y) { return std::sqrt(R * R - x * x - y * y) - R; };
   Mesh mesh = height_field(dome, -40, 40, -40, 40, 41, 41);
@@ -150,11 +156,13 @@ TEST(TranslateSurface, HandMadeDomeStaysOnTheDome) {
   ASSERT_TRUE(rule) << rule.error().message;
   for (double F : {-10 / ens, 4 / ens, 10 / ens}) {
     const MatrixX3d V = applied(*rule, F, mesh.V);
+    // Within the tabulation's default tolerance (2 FAPU) plus the chordal sag of the grid
+    // (<= 0.01 mm over 2 mm cells) and the smoothing.
+    ASSERT_NEAR(V(centre, 2), dome(V(centre, 0), V(centre, 1)), 2 * ens + 0.015) << "F = " << F;
+    const Eigen::RowVector3d d = V.row(centre) - mesh.V.row(centre);
     for (int v : domain) {
       EXPECT_NEAR(V(v, 1), mesh.V(v, 1) + F * ens, 1e-5);
-      // Within the tabulation's default tolerance (2 FAPU) plus the chordal sag of the grid
-      // (<= 0.01 mm over 2 mm cells) and the smoothing.
-      ASSERT_NEAR(V(v, 2), dome(V(v, 0), V(v, 1)), 2 * ens + 0.015) << "vertex " << v << " F = " << F;
+      ASSERT_LT((V.row(v) - mesh.V.row(v) - d).norm(), 1e-9) << "vertex " << v << " F = " << F;
     }
   }
 }

@@ -55,6 +55,15 @@ struct FapInfo {
 std::span<const FapInfo, kFapCount> fap_table();
 // FAP n (1..68). Precondition: 1 <= n <= 68.
 const FapInfo& fap_info(int number);
+
+// A FAP's mirror across the face's midline (raise_l_i_eyebrow <-> raise_r_i_eyebrow) and the sign
+// that makes "the mirror at sign x v" the mirror image of "the FAP at v" (-1 for the eyeballs'
+// yaw); fap 0 for a FAP of the midline (open_jaw, head_yaw, ...).
+struct FapMirror {
+  int fap = 0;
+  int sign = 1;
+};
+FapMirror fap_mirror(int number);
 std::optional<int> fap_by_name(std::string_view name);
 
 // The first and one-past-last FAP number of mask group g (1..10), as the bitstream groups them.

@@ -6,13 +6,9 @@
 #include <vector>
 
 #include "fae/mesh/mesh.hpp"
+#include "fae/mesh/mesh_topology.hpp"
 
 namespace fae {
-
-struct VertexFaces {
-  std::vector<int> offsets, faces;  // faces of vertex v: faces[offsets[v] .. offsets[v + 1])
-};
-VertexFaces vertex_faces(const Mesh& mesh);
 
 std::vector<double> geodesic_distances(const Mesh& mesh, const VertexFaces& incidence, int source,
                                        double limit, const std::function<bool(int)>& allowed = {});

@@ -1,18 +1,19 @@
 #pragma once
-// Joint limits: how far two FAPs that move the same skin can go together (local-stage rules, and the
-// jaw's turn of the chin in the rigid-parts stage, applied first as the animator does). Each rule is
-// sound alone over its exact range (fae/rules/sound_range.hpp), but two whose domains share a face (a brow's
-// raise and squeeze, a lip corner's stretch and raise, the two squeezes) can still fold the face between them
-// when sent together near their ends. generate_rules sweeps every such pair along rays of the square of their
-// exact ranges, and every three that move a face in common (of one feature-point group or not: a lid's
-// close with its brow's raise and squeeze) along the diagonals of their cube, and records how far out
-// each ray stays sound; apply() draws the values of a frame back along their ray into that region
-// (docs/movements.md, "Joint limits").
+// Joint limits: how far FAPs that move the same skin can go together. Each FAP alone is exact and
+// certified over its working range (fae/rules/reach.hpp, fae/rules/fold_certificate.hpp), but two
+// or three whose rules move a face in common (a brow's raise and squeeze, a lip corner's stretch and
+// raise, a lid's close and its brow's lowering, the jaw and the lower lip) can still fold it between them
+// when sent together near their ends. Along rays of the square of their working ranges (pairs) and the
+// diagonals of the cube (triples), the rules together are one displacement rule in the ray's parameter, and
+// the certificate says in closed form how far out each ray keeps every face; apply() draws the values of a
+// frame that go further back along their ray (docs/movements.md, "Joint limits"). A FAP alone lies on an axis
+// and is never drawn back.
 #include <array>
+#include <span>
 #include <vector>
 
+#include "fae/rules/fold_certificate.hpp"
 #include "fae/rules/rule.hpp"
-#include "fae/rules/sound_range.hpp"
 
 namespace fae {
 
@@ -20,7 +21,7 @@ struct JointLimits {
   static constexpr int kAngles = 3;  // directions inside a quadrant: 22.5, 45 and 67.5 degrees
   struct Joint {
     int a = 0, b = 0;              // FAP numbers
-    double a_low = 0, a_high = 0;  // their exact ranges: values beyond hold anyway
+    double a_low = 0, a_high = 0;  // their working ranges
     double b_low = 0, b_high = 0;
     // Per quadrant (a's sign, b's sign: --, -+, +-, ++) and direction: the fraction of the way
     // to the square's edge that stays sound (1 on the axes, not stored).
@@ -51,15 +52,21 @@ struct JointLimits {
   static void apply(const Triple& triple, std::array<double*, 3> values) noexcept;
 };
 
-struct JointOptions {
-  double max_strain = 3;  // as the sound range's
-  double margin = 0.6;    // fraction of the sound part of a ray kept (head-room for a third FAP)
-  int samples = 8;        // values tried along a ray
-  int refinements = 6;    // bisections
-};
+// The joints of a rule set (rules in any order): pairs and triples of rules (but the head's) that
+// move a face in common.
+JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifier& certifier);
 
-// The joints of a rule set (rules in any order; FAPs with a rule in the head stage take no part).
-JointLimits make_joint_limits(const std::vector<Rule>& rules, const SoundMesh& mesh,
-                              const JointOptions& options);
+// A rule as a displacement rule: itself, or a turn as the piecewise-linear path through its
+// vertices' places at its borders (the chord of each interval; rotation rules are tabulated finely
+// enough that the chords stay near the arcs). What the rigid-parts and local stages do is then the
+// sum of their rules' displacements, as the joints read it.
+Rule as_displacement(const Rule& rule, const Mesh& neutral);
+
+// The rules of several FAPs along the ray of values F_i = rate_i t, t in [0, 1], as one
+// displacement rule in t (its borders where any of theirs is crossed): what the certificate of a
+// joint reads. Displacement rules only.
+// Only the vertices in `keep` (sorted) when it is given.
+Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates,
+               const std::vector<std::int32_t>* keep = nullptr);
 
 }  // namespace fae

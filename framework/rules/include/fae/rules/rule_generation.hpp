@@ -13,6 +13,7 @@
 #include "fae/rules/joint_limit.hpp"
 #include "fae/rules/lid_contact.hpp"
 #include "fae/rules/lip_contact.hpp"
+#include "fae/rules/reach.hpp"
 #include "fae/rules/rule.hpp"
 
 namespace fae {
@@ -22,15 +23,12 @@ struct RuleOptions {
   // kDefaultWeighting.
   std::string weighting;
   std::map<int, std::string> movement;  // per-FAP movement override
-  // Each rule holds its effect beyond its sound range (fae/rules/sound_range.hpp), found over the
-  // FAP's default range; off, rules go wherever their movement takes them.
-  bool hold_unsound = true;
-  double max_strain = 3;  // the sound range's bound on |edge length / neutral length - 1|
-  // A rule holds at this fraction of its sound range's end (where that end is inside the swept
-  // range, twice the default): the head-room FAPs sent together need, each sound only alone.
-  double sound_margin = 0.9;
-  bool lip_contact = true;  // the lips meet but do not cross (fae/rules/lip_contact.hpp)
-  bool lid_contact = true;  // an eye's lids meet but do not cross (fae/rules/lid_contact.hpp)
+  // Weights raised until no face folds at the working range's ends (fae/rules/reach.hpp); off, each
+  // weighting's weights as they are.
+  bool reach = true;
+  double reach_margin = 0.2;  // the fraction of its area a face keeps there (the certificate's margin)
+  bool lip_contact = true;    // the lips meet but do not cross (fae/rules/lip_contact.hpp)
+  bool lid_contact = true;    // an eye's lids meet but do not cross (fae/rules/lid_contact.hpp)
 };
 
 inline constexpr const char* kDefaultWeighting = "fae_bounds";
@@ -42,10 +40,11 @@ struct RuleSet {
   std::size_t vertex_count = 0;
   LipContact lip_contact;  // applied after the local stage; empty when off
   LidContact lid_contact;  // applied to the values before the rules; empty when off
-  JointLimits joints;      // likewise, before the lid contact; empty without hold_unsound
-  // Per FAP: the certified range of its rules together, as generated (held rules included; fae/rules/
-  // fold_certificate.hpp), searched over twice its working range (fae/core/working_range.hpp).
+  JointLimits joints;      // likewise, before the lid contact (fae/rules/joint_limit.hpp)
+  // Per FAP: the certified range of its rule as generated (held beyond; fae/rules/fold_certificate.hpp),
+  // searched over twice its working range (fae/core/working_range.hpp), and what reach() did.
   std::array<CertifiedRange, kFapCount + 1> certified{};
+  std::array<ReachReport, kFapCount + 1> reach{};
 };
 
 // Generates the rules of every FAP the model defines. FAPs that cannot be generated (a missing

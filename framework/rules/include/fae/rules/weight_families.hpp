@@ -17,13 +17,15 @@ namespace fae {
 // The families, by FAP number.
 std::span<const std::vector<int>> weight_families();
 
-// weights[n] holds FAP n's weights over model.fap[n].domain (empty when it has none). Within
+// weights[n] holds FAP n's weights over domains[n] (its domain as reach() grew it; empty when it
+// has none). Within
 // each family, a vertex in the domains of several members keeps, in all, the largest of their
 // weights E there, shared among those members in proportion to w_k / d_k^2 (d_k: the
 // distance to member k's feature point; the whole of it at a member's own feature point).
 // Each member stays 1 at its feature point and 0 at the others'; a vertex in one member's
 // domain only keeps its weight; sent together with one value, the family moves each vertex
 // by E times it.
-void share_families(const FaceModel& model, std::array<std::vector<float>, kFapCount + 1>& weights);
+void share_families(const FaceModel& model, const std::array<std::vector<int>, kFapCount + 1>& domains,
+                    std::array<std::vector<float>, kFapCount + 1>& weights);
 
 }  // namespace fae

@@ -1,0 +1,41 @@
+#pragma once
+// Soundness of a posed mesh, as the conformance suites measure it: a face folds when its unit
+// normal opposes the sum of its edge neighbours' (and did not at neutral, and is no fin or crease:
+// a face with a neighbour back to back, within 30 degrees, or whose normal is within 15 degrees of
+// opposing its neighbours' sum at neutral, is left to the second test; a rigid turn does not
+// count), or when it has turned more than 90 degrees from its own neutral normal; an edge strains
+// by |length / neutral length - 1| (docs/conformance.md).
+#include <array>
+#include <vector>
+
+#include "fae/mesh/mesh.hpp"
+
+namespace fae {
+
+// The neutral mesh's faces with their edge neighbours and its edges, for the soundness test.
+class SoundMesh {
+ public:
+  explicit SoundMesh(const Mesh& neutral);
+
+  // Faces folded in the positions P (#V x 3) that were not folded at neutral, among `faces`.
+  int folds(const MatrixX3d& P, const std::vector<int>& faces) const;
+  // Faces among `faces` whose normal in P turned more than 90 degrees from their neutral normal
+  // (a dot product below 0; degenerate faces left out).
+  int turned(const MatrixX3d& P, const std::vector<int>& faces) const;
+  // Largest |length / neutral length - 1| over `edges` (indices into edges()).
+  double strain(const MatrixX3d& P, const std::vector<int>& edges) const;
+
+  const Mesh& mesh() const { return mesh_; }
+  const std::vector<std::array<int, 2>>& edges() const { return edges_; }
+  // `faces` and their edge neighbours (whose test reads them), sorted, once each.
+  std::vector<int> with_neighbours(const std::vector<int>& faces) const;
+
+ private:
+  const Mesh& mesh_;
+  std::vector<int> face_offsets_, face_neighbours_;  // compressed rows
+  std::vector<char> neutral_fold_;
+  std::vector<std::array<int, 2>> edges_;
+  std::vector<double> edge_length_;
+};
+
+}  // namespace fae

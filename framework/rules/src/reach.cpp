@@ -1,0 +1,190 @@
+#include "fae/rules/reach.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace fae {
+namespace {
+
+// A face within this fraction of its area of the target is met, and a raise smaller than this
+// is not made: far above rounding, so that a head and its mirror image (whose coordinates round
+// differently) get mirror-image weights.
+constexpr double kTolerance = 1e-6;
+
+}  // namespace
+
+Eigen::Vector3d ReachEnd::effect(const Eigen::Vector3d& p) const {
+  if (!rotation) return displacement;
+  return angle * axis.cross(p - pivot);  // the turn's first order: rigid turns keep their area
+}
+
+std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eigen::Vector3d& feature_point,
+                                 double low, double high) {
+  std::vector<ReachEnd> ends;
+  const auto it = std::find(rule.vertices.begin(), rule.vertices.end(), feature_vertex);
+  if (it == rule.vertices.end()) return ends;
+  const std::size_t i = static_cast<std::size_t>(it - rule.vertices.begin());
+  std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
+  for (double value : {low, high}) {
+    if (value == 0) continue;
+    ReachEnd e;
+    if (rule.kind == RuleKind::displacement) {
+      e.displacement = rule_effect(rule, feature_vertex, feature_point, value) - feature_point;
+    } else {
+      interval_coverage(rule, value, coverage);
+      e.rotation = true;
+      e.axis = rule.axis.cast<double>().normalized();
+      e.pivot = rule.pivot.cast<double>();
+      for (int k = 0; k < rule.intervals(); ++k)
+        e.angle += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
+    }
+    ends.push_back(e);
+  }
+  return ends;
+}
+
+ReachMesh::ReachMesh(const Mesh& neutral) : mesh_(neutral), faces_(vertex_faces(neutral)) {
+  const auto nf = static_cast<std::size_t>(neutral.F.rows());
+  normal_.resize(nf);
+  area_.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Eigen::Index r = static_cast<Eigen::Index>(f);
+    const Eigen::Vector3d a = neutral.V.row(neutral.F(r, 0)), b = neutral.V.row(neutral.F(r, 1)),
+                          c = neutral.V.row(neutral.F(r, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    area_[f] = n.norm();
+    normal_[f] = area_[f] > 0 ? Eigen::Vector3d(n / area_[f]) : Eigen::Vector3d::Zero();
+  }
+  slot_.assign(static_cast<std::size_t>(neutral.V.rows()), -1);
+  face_stamp_.assign(nf, 0);
+}
+
+ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& region,
+                             const ReachOptions& options, std::vector<int>& domain,
+                             std::vector<float>& weights) const {
+  ReachReport report;
+  if (ends.empty() || domain.empty()) return report;
+  std::vector<double> w(weights.begin(), weights.end());
+  std::vector<char> raised(domain.size(), 0);
+  for (std::size_t i = 0; i < domain.size(); ++i)
+    slot_[static_cast<std::size_t>(domain[i])] = static_cast<int>(i);
+  const std::size_t first_new = domain.size();
+  auto weight_of = [&](int v) {
+    const int s = slot_[static_cast<std::size_t>(v)];
+    return s < 0 ? 0.0 : w[static_cast<std::size_t>(s)];
+  };
+  auto may_move = [&](int v) {
+    if (slot_[static_cast<std::size_t>(v)] >= 0) return true;
+    if (region.blocked[static_cast<std::size_t>(v)]) return false;
+    if ((mesh_.V.row(v).transpose() - region.centre).norm() > region.radius) return false;
+    return !std::binary_search(region.excluded.begin(), region.excluded.end(), v);
+  };
+  const double margin = options.margin;
+  int stamp = 0;
+  std::vector<int> frontier, faces;
+  for (std::size_t i = 0; i < domain.size(); ++i)
+    if (w[i] > 0) frontier.push_back(domain[i]);
+  std::vector<std::pair<int, double>> demand;
+
+  // Each face around `from` that falls short at an end: the raise it asks for, or unmet.
+  auto examine = [&](const std::vector<int>& from, bool record) {
+    ++stamp;
+    faces.clear();
+    for (int v : from)
+      for (int f : faces_.of(v))
+        if (face_stamp_[static_cast<std::size_t>(f)] != stamp) {
+          face_stamp_[static_cast<std::size_t>(f)] = stamp;
+          faces.push_back(f);
+        }
+    int unmet = 0;
+    for (int f : faces) {
+      const double area = area_[static_cast<std::size_t>(f)];
+      if (!(area > 0)) continue;
+      const Eigen::Vector3d& n0 = normal_[static_cast<std::size_t>(f)];
+      std::array<int, 3> v{};
+      std::array<Eigen::Vector3d, 3> P;
+      std::array<double, 3> wk{};
+      for (int k = 0; k < 3; ++k) {
+        v[static_cast<std::size_t>(k)] = mesh_.F(f, k);
+        P[static_cast<std::size_t>(k)] = mesh_.V.row(mesh_.F(f, k)).transpose();
+        wk[static_cast<std::size_t>(k)] = weight_of(mesh_.F(f, k));
+      }
+      const Eigen::Vector3d E1 = P[1] - P[0], E2 = P[2] - P[0];
+      for (const ReachEnd& e : ends) {
+        const Eigen::Vector3d D0 = e.effect(P[0]), D1 = e.effect(P[1]), D2 = e.effect(P[2]);
+        const std::array<double, 3> g{-n0.dot(E1.cross(D0) + D0.cross(E2)), n0.dot(D1.cross(E2)),
+                                      n0.dot(E1.cross(D2))};
+        const double A = area + wk[0] * g[0] + wk[1] * g[1] + wk[2] * g[2], target = margin * area;
+        if (A >= target - kTolerance * area) continue;  // met, to well above rounding
+        // The least raise (in the sum of squares) of the vertices that help, that meets the
+        // face: each raised in proportion to its g.
+        // A face no raise can meet (a vertex it needs may not move) is left as it is: raising the
+        // others would only move the fold.
+        double gg = 0, most = A;
+        for (int k = 0; k < 3; ++k) {
+          const auto ku = static_cast<std::size_t>(k);
+          if (g[ku] > 0 && wk[ku] < 1 && may_move(v[ku])) gg += g[ku] * g[ku], most += (1 - wk[ku]) * g[ku];
+        }
+        if (!(gg > 0) || most < target) {
+          ++unmet;
+          continue;
+        }
+        const double t = (target - A) / gg;
+        for (int k = 0; k < 3; ++k) {
+          const auto ku = static_cast<std::size_t>(k);
+          if (record && g[ku] > 0 && wk[ku] < 1 && may_move(v[ku]))
+            demand.emplace_back(v[ku], std::min(1.0, wk[ku] + t * g[ku]));
+        }
+      }
+    }
+    return unmet;
+  };
+
+  while (!frontier.empty() && report.rounds < options.max_rounds) {
+    ++report.rounds;
+    demand.clear();
+    examine(frontier, true);
+    std::sort(demand.begin(), demand.end());
+    frontier.clear();
+    for (std::size_t j = 0; j < demand.size();) {
+      const int v = demand[j].first;
+      double need = 0;
+      for (; j < demand.size() && demand[j].first == v; ++j) need = std::max(need, demand[j].second);
+      int s = slot_[static_cast<std::size_t>(v)];
+      if (need <= (s < 0 ? 0.0 : w[static_cast<std::size_t>(s)]) + kTolerance) continue;
+      if (s < 0) {
+        s = static_cast<int>(domain.size());
+        slot_[static_cast<std::size_t>(v)] = s;
+        domain.push_back(v);
+        w.push_back(0);
+        raised.push_back(1);
+        ++report.added;
+      } else if (!raised[static_cast<std::size_t>(s)]) {
+        raised[static_cast<std::size_t>(s)] = 1;
+        ++report.raised;
+      }
+      w[static_cast<std::size_t>(s)] = need;
+      frontier.push_back(v);
+    }
+  }
+  report.unmet = examine(domain, false);
+
+  // New vertices in increasing order, after the given domain.
+  std::vector<std::size_t> order(domain.size() - first_new);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = first_new + i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return domain[a] < domain[b]; });
+  std::vector<int> new_vertices;
+  std::vector<double> new_weights;
+  for (std::size_t i : order) new_vertices.push_back(domain[i]), new_weights.push_back(w[i]);
+  for (int v : domain) slot_[static_cast<std::size_t>(v)] = -1;
+  domain.resize(first_new);
+  w.resize(first_new);
+  domain.insert(domain.end(), new_vertices.begin(), new_vertices.end());
+  w.insert(w.end(), new_weights.begin(), new_weights.end());
+  weights.resize(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) weights[i] = static_cast<float>(std::min(w[i], 1.0));
+  return report;
+}
+
+}  // namespace fae

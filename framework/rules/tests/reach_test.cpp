@@ -1,0 +1,136 @@
+// The reach (fae/rules/reach.hpp): weights raised until a translation over its working range keeps
+// every face, checked against the certificate and the area measured directly.
+#include "fae/rules/reach.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "fae/rules/fold_certificate.hpp"
+#include "fae/rules/joint_limit.hpp"
+
+namespace fae {
+namespace {
+
+// An n x n grid in the plane z = 0, spacing 1/n, two triangles a cell (normals +z).
+Mesh grid(int n) {
+  Mesh m;
+  m.V.resize((n + 1) * (n + 1), 3);
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) m.V.row(y * (n + 1) + x) << double(x) / n, double(y) / n, 0;
+  m.F.resize(2 * n * n, 3);
+  int f = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
+      m.F.row(f++) << a, b, d;
+      m.F.row(f++) << a, d, c;
+    }
+  return m;
+}
+
+// The translation rule of weights w over domain, by `step` a unit of value.
+Rule translation(const std::vector<int>& domain, const std::vector<float>& w, const Eigen::Vector3d& step) {
+  Rule r;
+  r.borders = {-1, 0, 1};
+  r.vertices.assign(domain.begin(), domain.end());
+  for (float x : w)
+    for (int k = 0; k < 2; ++k)
+      r.table.insert(r.table.end(), {float(x * step.x()), float(x * step.y()), float(x * step.z())});
+  return r;
+}
+
+// A point in the middle of a 20 x 20 grid pushed along +x by 0.3 (six cells) at value 100, its
+// weight falling to 0 within one cell: the face ahead of it folds at 1/6 of the way. After the
+// reach every face keeps 0.2 of its area at the end: the fall-off ahead grows to at least
+// 0.3 / 0.8 long; the point keeps weight 1, no weight falls, the domain grows ahead of the motion
+// and not behind it.
+TEST(Reach, MakesATranslationFoldFreeOverItsRange) {
+  const Mesh m = grid(20);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 10 * 21 + 10;
+  std::vector<int> domain{centre};
+  for (int v : adjacency.of(centre)) domain.push_back(v);
+  std::vector<float> w(domain.size(), 0.0f);
+  w[0] = 1;
+  const std::vector<float> before = w;
+  const Eigen::Vector3d step(0.003, 0, 0);
+  const FoldCertifier certifier(m);
+  FoldOptions area;
+  area.neighbour_samples = 0;
+  EXPECT_LT(certifier.certify(translation(domain, w, step), 0, 100, area).high, 30);
+
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  ReachEnd end;
+  end.displacement = 100 * step;
+  const ReachRegion region{blocked, {}, m.V.row(centre).transpose(), 10.0};
+  const ReachMesh mesh(m);
+  const ReachReport report =
+      mesh.reach(std::span<const ReachEnd>(&end, 1), region, ReachOptions{}, domain, w);
+  EXPECT_GT(report.added, 0);
+  EXPECT_EQ(report.unmet, 0);
+  EXPECT_EQ(w[0], 1.0f);
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_GE(w[i], before[i]);
+  const CertifiedRange c = certifier.certify(translation(domain, w, step), 0, 100, area);
+  EXPECT_GE(c.high, 100 - 1e-6);
+  // Ahead of the point (larger x, same row) the weight falls no faster than 0.8 / 0.3 a unit.
+  for (int x = 11; x <= 20; ++x) {
+    const int v = 10 * 21 + x;
+    const auto it = std::find(domain.begin(), domain.end(), v);
+    const double wv = it == domain.end() ? 0.0 : w[static_cast<std::size_t>(it - domain.begin())];
+    EXPECT_GE(wv, 1 - (x - 10) / 20.0 * (0.8 / 0.3) - 1e-3) << "x " << x;
+  }
+  // Behind it (it stretches there) nothing was added beyond the neighbours.
+  for (int x = 0; x <= 8; ++x)
+    EXPECT_EQ(std::find(domain.begin(), domain.end(), 10 * 21 + x), domain.end()) << "x " << x;
+}
+
+// A vertex the region does not allow is not raised, and the face that needed it is reported.
+TEST(Reach, LeavesWhatItMayNotMoveAndSaysSo) {
+  const Mesh m = grid(8);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 4 * 9 + 4;
+  std::vector<int> domain{centre};
+  std::vector<float> w{1.0f};
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 1);  // nothing but the point
+  blocked[static_cast<std::size_t>(centre)] = 0;
+  ReachEnd end;
+  end.displacement = Eigen::Vector3d(0.2, 0, 0);
+  const ReachRegion region{blocked, {}, m.V.row(centre).transpose(), 10.0};
+  const ReachReport report =
+      ReachMesh(m).reach(std::span<const ReachEnd>(&end, 1), region, ReachOptions{}, domain, w);
+  EXPECT_EQ(report.added, 0);
+  EXPECT_GT(report.unmet, 0);
+  EXPECT_EQ(domain.size(), 1u);
+}
+
+// A ray of two rules is the sum of their effects at the ray's values.
+TEST(JointLimits, AlongARayTheRulesAddUp) {
+  const Mesh m = grid(4);
+  std::vector<int> all(static_cast<std::size_t>(m.V.rows()));
+  for (std::size_t v = 0; v < all.size(); ++v) all[v] = static_cast<int>(v);
+  std::vector<float> wa(all.size()), wb(all.size());
+  for (std::size_t v = 0; v < all.size(); ++v)
+    wa[v] = float(m.V(Eigen::Index(v), 0)), wb[v] = float(m.V(Eigen::Index(v), 1));
+  Rule a = translation(all, wa, {0.01, 0, 0}), b = translation(all, wb, {0, 0.02, 0.01});
+  a.borders = {-50, 0, 20, 60};  // three intervals, the last one steeper
+  a.table.clear();
+  for (float x : wa)
+    for (float k : {1.0f, 1.0f, 3.0f}) a.table.insert(a.table.end(), {0.01f * x * k, 0, 0});
+  const Rule* rules[] = {&a, &b};
+  const double rates[] = {80, -30};
+  const Rule ray = along_ray(rules, rates);
+  for (double t : {0.1, 0.25, 0.5, 0.9, 1.0}) {
+    MatrixX3d want = m.V, got = m.V;
+    apply_rule_reference(a, rates[0] * t, want);
+    MatrixX3d wb_ = m.V;
+    apply_rule_reference(b, rates[1] * t, wb_);
+    want += wb_ - m.V;
+    apply_rule_reference(ray, t, got);
+    EXPECT_LT((want - got).cwiseAbs().maxCoeff(), 1e-6) << "t " << t;
+  }
+}
+
+}  // namespace
+}  // namespace fae
