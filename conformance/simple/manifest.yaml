@@ -83,3 +83,11 @@ cases:
     check: expression_blend
     what: FAP 2 adds two expressions as e1 * intensity1/63 + e2 * intensity2/63
     tolerance: 1.0e-9
+
+  - id: expressions_and_visemes_full
+    check: high_level_full
+    what: each expression (1..6) and each viseme (1..14) alone at intensity 63 keeps the face sound
+    known_open: "issue 12 (points 5 and 8): 10 of its 18 lines fail: lids dip 1-7% of the eyeball's radius into it (expressions 2, 3, 5), and visemes 11 and 12 turn one to three faces over on builtin:10000; the tables are not retuned yet"
+    strain: 4.0
+    lips_tolerance: 0.02
+    eyelid_tolerance: 0.01

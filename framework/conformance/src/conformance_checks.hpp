@@ -86,6 +86,7 @@ class Runner {
   Expected<void> hold(const ConformanceCase& c);
   Expected<void> viseme_blend(const ConformanceCase& c);
   Expected<void> expression_blend(const ConformanceCase& c);
+  Expected<void> high_level_full(const ConformanceCase& c);
 
   // The Calibration profile's checks (calibration_checks.cpp).
   using CalibratedBody = std::function<void(const std::string& subject, const FaceModel& model,

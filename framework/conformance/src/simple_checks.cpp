@@ -355,6 +355,7 @@ Expected<void> Runner::run(const ConformanceCase& c) {
       {"hold", &Runner::hold},
       {"viseme_blend", &Runner::viseme_blend},
       {"expression_blend", &Runner::expression_blend},
+      {"high_level_full", &Runner::high_level_full},
       {"calibration_exact", &Runner::calibration_exact},
       {"calibration_subsets", &Runner::calibration_subsets},
       {"calibration_inversion", &Runner::calibration_inversion},
@@ -794,6 +795,39 @@ Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
       }
   line(c, "FapDecoder, visemes 0..14", worst <= tol, fmt::format("largest difference {:.2e} FAPU", worst));
   return {};
+}
+
+// Each expression (1..6) and each viseme (1..14) alone at full intensity keeps the face sound.
+Expected<void> Runner::high_level_full(const ConformanceCase& c) {
+  const HighLevelTables& t = builtin_high_level_tables();
+  return each_subject([&](const Subject& S) -> Expected<void> {
+    std::vector<float> out(S.neutral.size());
+    auto check = [&](const char* what, int count, const std::function<void(FapFrame&, int)>& set) {
+      std::string failed;
+      for (int k = 1; k <= count; ++k) {
+        FapFrame f;
+        set(f, k);
+        FapDecoder decoder(t, {});
+        FapValues values{};
+        decoder.push(f, values);
+        S.animator->animate(values, out);
+        const Soundness q = soundness(S, out, values);
+        if (!sound(q, c))
+          failed += fmt::format("{}{} {}: {}", failed.empty() ? "" : "; ", what, k, describe(q));
+      }
+      line(c, fmt::format("{} {} 1..{} at 63", S.label(), what, count), failed.empty(),
+           failed.empty() ? "every one sound" : failed);
+    };
+    check("expression", 6, [](FapFrame& f, int k) {
+      f.mask.set(2);
+      f.expression = {k, 63, 0, 0, false, false};
+    });
+    check("viseme", 14, [](FapFrame& f, int k) {
+      f.mask.set(1);
+      f.viseme = {k, 0, 63, false};
+    });
+    return {};
+  });
 }
 
 Expected<void> Runner::expression_blend(const ConformanceCase& c) {

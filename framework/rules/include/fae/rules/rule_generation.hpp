@@ -1,6 +1,8 @@
 #pragma once
-// Rule generation: once per neutral model, each FAP's weighting plugin weighs its domain and its
-// movement plugin turns the weighted domain into the FAP's Rule (fae/rules/rule.hpp).
+// Rule generation: once per neutral model, each FAP's weighting plugin weighs its domain, the weight
+// families share, the reach carries the weights over the FAP's working range (fae/rules/reach.hpp),
+// its movement plugin turns the weighted domain into the FAP's Rule (fae/rules/rule.hpp), and the
+// rule holds where its fold certificate ends (fae/rules/fold_certificate.hpp; docs/movements.md).
 #include <array>
 #include <map>
 #include <string>
@@ -41,8 +43,8 @@ struct RuleSet {
   LipContact lip_contact;  // applied after the local stage; empty when off
   LidContact lid_contact;  // applied to the values before the rules; empty when off
   JointLimits joints;      // likewise, before the lid contact (fae/rules/joint_limit.hpp)
-  // Per FAP: the certified range of its rule as generated (held beyond; fae/rules/fold_certificate.hpp),
-  // searched over twice its working range (fae/core/working_range.hpp), and what reach() did.
+  // Per FAP: the certificate of its rule as the movement made it, searched over twice its working
+  // range (fae/core/working_range.hpp), where the rule holds (with its mirror's), and what reach() did.
   std::array<CertifiedRange, kFapCount + 1> certified{};
   std::array<ReachReport, kFapCount + 1> reach{};
 };
