@@ -296,28 +296,27 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     weighted[static_cast<std::size_t>(n)] = true;
   }
   share_families(model, all_domains, all_weights);
-  // Then each weighted FAP's weights raised until no face folds at its working range's ends.
-  for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {
-    if (!weighted[static_cast<std::size_t>(n)]) continue;
-    const FapInfo& info = fap_info(n);
-    const int fp_vertex = model.vertex_of(info.feature_point);
-    std::vector<int>& domain = all_domains[static_cast<std::size_t>(n)];
-    std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
-    // The movement's whole effect at the working range's ends, read from the rule these weights
-    // make at its feature point; then the weights raised until no face folds there.
-    const std::string id = movement_of(n);
-    auto first = make_rule(n, id, domain, weights);
-    if (!first) return first.error();
-    const WorkingRange& range = working_range(n);
+  // Then each weighted FAP's weights raised until no face folds at its working range's ends:
+  // the movement's whole effect there is read from the rule the weights make at its feature point.
+  auto carry = [&](int n, const Rule& rule, const std::vector<int>& excluded, std::vector<int>& domain,
+                   std::vector<float>& weights) {
+    const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
     const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
-    const std::vector<ReachEnd> ends =
-        reach_ends(*first, fp_vertex, fp, std::max(range.low, double(first->low)),
-                   std::min(range.high, double(first->high)));
-    const std::vector<int> excluded = across_contour(model, n);
+    const WorkingRange& range = working_range(n);
+    const std::vector<ReachEnd> ends = reach_ends(rule, fp_vertex, fp, std::max(range.low, double(rule.low)),
+                                                  std::min(range.high, double(rule.high)));
     const ReachRegion region{on_body, excluded, fp, max_reach_es(n) * fapu->es0};
     ReachOptions ro;
     ro.margin = options.reach_margin;
     set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
+  };
+  for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {
+    if (!weighted[static_cast<std::size_t>(n)]) continue;
+    std::vector<int>& domain = all_domains[static_cast<std::size_t>(n)];
+    std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
+    auto first = make_rule(n, movement_of(n), domain, weights);
+    if (!first) return first.error();
+    carry(n, *first, across_contour(model, n), domain, weights);
   }
 
   // Pass 2: each FAP's rule from its weighted domain.
@@ -346,16 +345,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     if (!rule) return rule.error();
     if (thrust && options.reach) {
       // The lids a thrust carries are skin: their weights are carried as a weighted FAP's are.
-      const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
-      const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
-      const WorkingRange& range = working_range(n);
-      const std::vector<ReachEnd> ends =
-          reach_ends(*rule, fp_vertex, fp, std::max(range.low, double(rule->low)),
-                     std::min(range.high, double(rule->high)));
-      const ReachRegion region{on_body, {}, fp, max_reach_es(n) * fapu->es0};
-      ReachOptions ro;
-      ro.margin = options.reach_margin;
-      set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
+      carry(n, *rule, {}, domain, weights);
       rule = make_rule(n, movement_of(n), domain, weights);
       if (!rule) return rule.error();
     }

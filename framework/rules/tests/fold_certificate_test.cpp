@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_grid.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -14,25 +16,7 @@
 namespace fae {
 namespace {
 
-// An n x n grid in the plane z = 0 (spacing 1/n), its points jittered, two triangles a cell.
-Mesh grid(int n, double jitter, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
-  Mesh m;
-  m.V.resize((n + 1) * (n + 1), 3);
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x)
-      m.V.row(y * (n + 1) + x) << (x + u(rng)) / n, (y + u(rng)) / n, 0.05 * u(rng);
-  m.F.resize(2 * n * n, 3);
-  int f = 0;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
-      m.F.row(f++) << a, b, d;
-      m.F.row(f++) << a, d, c;
-    }
-  return m;
-}
+using testing::grid;
 
 // The smallest, over the faces, of (area along the neutral normal at F) / (neutral area); for a
 // rotation rule, along the neutral normal turned by the face's mean angle.

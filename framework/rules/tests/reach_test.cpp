@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_grid.hpp"
+
 #include <algorithm>
 #include <vector>
 
@@ -13,22 +15,7 @@
 namespace fae {
 namespace {
 
-// An n x n grid in the plane z = 0, spacing 1/n, two triangles a cell (normals +z).
-Mesh grid(int n) {
-  Mesh m;
-  m.V.resize((n + 1) * (n + 1), 3);
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) m.V.row(y * (n + 1) + x) << double(x) / n, double(y) / n, 0;
-  m.F.resize(2 * n * n, 3);
-  int f = 0;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
-      m.F.row(f++) << a, b, d;
-      m.F.row(f++) << a, d, c;
-    }
-  return m;
-}
+using testing::grid;
 
 // The translation rule of weights w over domain, by `step` a unit of value.
 Rule translation(const std::vector<int>& domain, const std::vector<float>& w, const Eigen::Vector3d& step) {
