@@ -6,6 +6,7 @@ add_executable(fae
   src/cmd_inspect.cpp
   src/cmd_convert.cpp
   src/cmd_decode.cpp
+  src/cmd_rig.cpp
   src/cmd_model.cpp
   src/cmd_render.cpp
   src/cmd_conformance.cpp
@@ -14,7 +15,7 @@ add_executable(fae
   src/cmd_fit_derive.cpp
   src/fit_chain.cpp)
 target_link_libraries(fae PRIVATE fae::core fae::mesh fae::stream fae::model fae::rules fae::animation
-                      fae::calibration fae::render fae::sinks fae::conformance fae::builtins CLI11::CLI11 yaml-cpp)
+                      fae::calibration fae::render fae::sinks fae::rig fae::conformance fae::builtins CLI11::CLI11 yaml-cpp)
 set_target_properties(fae PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(fae PRIVATE FAE_CORPUS_DIR_DEFAULT="${FAE_CORPUS_DIR}")
 if(FAE_PLUGIN_MODE STREQUAL "module")

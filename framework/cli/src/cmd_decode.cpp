@@ -1,13 +1,17 @@
 // fae decode: the whole pipeline. FAP stream -> held values, fill-in, visemes/expressions ->
 // rules of the model -> animator -> sinks (OBJ per frame, glTF, PNG frames, contact sheet, mp4).
+// The default glTF is the rig with the stream as its animation: the values of every frame are
+// kept and written with the rig at the end (docs/rig.md).
 #include <fmt/format.h>
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
 #include "fae/animation/animator.hpp"
 #include "fae/model/model_source.hpp"
+#include "fae/rig/rig.hpp"
 #include "fae/rules/rule_generation.hpp"
 #include "fae/sinks/frame_sink.hpp"
 #include "fae/sinks/progress.hpp"
@@ -79,11 +83,17 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
         o.output_dir.empty() ? std::filesystem::path("fae-out") : std::filesystem::path(o.output_dir);
     MultiSink sinks;
     if (o.obj) sinks.add(make_obj_sequence_sink({out / "obj", "frame_", 6}));
-    if (o.gltf) {
+    const std::filesystem::path gltf_file = out / (o.glb ? "animation.glb" : "animation.gltf");
+    if (o.gltf == "baked") {
       GltfOptions g;
-      g.file = out / (o.glb ? "animation.glb" : "animation.gltf");
+      g.file = gltf_file;
       sinks.add(make_gltf_sink(g, diag));
     }
+    const bool rigged = o.gltf == "rig";
+    std::optional<Rig> rig;
+    if (rigged) rig = take(make_rig(model.mesh, rules), diag, host);
+    RigAnimation stream_on_rig;
+    stream_on_rig.name = info.name.empty() ? std::string("stream") : info.name;
     if (o.png || o.mp4 || o.sheet) {
       PictureOptions p;
       p.directory = out;
@@ -119,10 +129,21 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       animator.animate(values, positions);
       animate_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       check(sinks.frame(frames, frame.time_s, positions), diag, host);
+      if (rigged) {
+        stream_on_rig.times.push_back(static_cast<float>(frame.time_s));
+        stream_on_rig.values.push_back(values);
+      }
       progress.update(++frames);
     }
     progress.finish();
     check(sinks.end(), diag, host);
+    std::vector<std::string> written = sinks.report();
+    if (rigged) {
+      RigFileOptions r;
+      r.file = gltf_file;
+      r.name = stream_on_rig.name;
+      written.push_back(take(write_rig(*rig, model.mesh, r, &stream_on_rig), diag, host));
+    }
     decoder.report(diag);
     print_warnings(diag, host);
     if (!host.quiet) {
@@ -135,7 +156,9 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
                  std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
                  std::chrono::duration<double>(t1 - t0).count(),
                  frames ? 1000 * animate_s / double(frames) : 0.0, total);
-      for (const std::string& line : sinks.report()) fmt::print("wrote {}\n", line);
+      for (const std::string& line : written) fmt::print("wrote {}\n", line);
+      if (rigged)
+        for (const std::string& note : rig->notes) fmt::print("  rig: {}\n", note);
     }
     return kOk;
   } catch (const Fail& f) {

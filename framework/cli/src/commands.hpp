@@ -40,12 +40,24 @@ struct DecodeOptions {
   std::string output_dir = "fae-out";
   std::string weighting;  // for every FAP; empty: the model's, else fae_bounds
   std::vector<std::string> fits{"symmetry"};
-  bool obj = false, gltf = true, glb = true, png = true, sheet = true, mp4 = true;
+  std::string gltf =
+      "rig";  // rig (the rig and the stream as its animation), baked (a target per frame), none
+  bool obj = false, glb = true, png = true, sheet = true, mp4 = true;
   std::string view = "front";
   int width = 480, height = 480;
   std::int64_t max_frames = 0;  // 0: all
 };
 int run_decode(const HostOptions& host, const DecodeOptions& options);
+
+// fae rig: the model's rules as a glTF 2.0 rig (docs/rig.md).
+struct RigCommandOptions {
+  std::string model = "builtin";
+  std::string fdp;
+  std::string weighting;
+  std::string output = "rig.glb";
+  double tolerance = 5e-5;  // of the head's height
+};
+int run_rig(const HostOptions& host, const RigCommandOptions& options);
 
 // fae fit tables|check|apply|measure|derive (docs/fit.md).
 struct FitCommandOptions {

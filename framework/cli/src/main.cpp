@@ -77,7 +77,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   dec->add_flag("--obj,!--no-obj", decode.obj,
                 "Also write an OBJ per frame (obj/; off by default: 184 MB for the built-in 10 s sequence)");
-  dec->add_flag("!--no-gltf", decode.gltf, "No glTF animation");
+  dec->add_option("--gltf", decode.gltf,
+                  "glTF output: rig (the model's rig with the stream as its animation), baked (one morph "
+                  "target per frame), none")
+      ->check(CLI::IsMember({"rig", "baked", "none"}))
+      ->capture_default_str();
+  dec->add_flag_callback(
+      "--no-gltf", [&decode] { decode.gltf = "none"; }, "The same as --gltf none");
   dec->add_flag("!--gltf-json", decode.glb, "Write animation.gltf + .bin instead of animation.glb");
   dec->add_flag("!--no-png", decode.png, "No PNG per frame");
   dec->add_flag("!--no-sheet", decode.sheet, "No contact sheet");
@@ -199,6 +205,23 @@ int main(int argc, char** argv) {
   se->add_flag("!--no-estimate", sem.estimate, "Leave missing feature points missing (do not estimate them)");
 
   RenderCommandOptions rend;
+  RigCommandOptions rigc;
+  auto* rig = app.add_subcommand("rig",
+                                 "Write a face model's rig as glTF 2.0: a morph target per FAP interval, a "
+                                 "skeleton for the jaw, eyeballs and head (docs/rig.md)");
+  rig->add_option("--model", rigc.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")
+      ->capture_default_str();
+  rig->add_option("--fdp", rigc.fdp, "Calibrate the model to this FDP (file, or target:NAME) first");
+  rig->add_option("--weighting", rigc.weighting,
+                  "Weighting plugin for every FAP (default: the model's, else "
+                  "fae_bounds)");
+  rig->add_option("-o,--output", rigc.output, "File to write: .glb, or .gltf with its .bin")
+      ->capture_default_str();
+  rig->add_option("--tolerance", rigc.tolerance,
+                  "Largest distance of a morph target's chord from its rule's path, in head heights")
+      ->check(CLI::Range(1e-7, 1e-2))
+      ->capture_default_str();
+
   auto* re = app.add_subcommand("render", "Draw a face model to a PNG picture (headless)");
   re->add_option("MODEL", rend.model, "Semantics file, or builtin[:VERTICES[:SHAPE]] (default: builtin)");
   re->add_option("-o,--output", rend.output, "PNG file to write")->required();
@@ -262,6 +285,7 @@ int main(int argc, char** argv) {
   if (ft->parsed()) return run_fdp_targets(host);
   if (ca->parsed()) return run_calibrate(host, cal);
   if (re->parsed()) return run_render(host, rend);
+  if (rig->parsed()) return run_rig(host, rigc);
   if (co->parsed()) return run_conformance_command(host, conf);
   if (mc->parsed()) return run_model_check(host, check);
   if (se->parsed()) {

@@ -7,6 +7,59 @@
 #include <vector>
 
 namespace fae {
+namespace {
+
+bool separable_table(const Rule& r, std::vector<float>& profile, std::vector<float>& scale) {
+  const std::size_t n = r.vertices.size();
+  const int K = r.intervals();
+  std::size_t ref = 0;
+  double best = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0;
+    for (int k = 0; k < K; ++k)
+      s += std::abs(r.table[i * static_cast<std::size_t>(K) + static_cast<std::size_t>(k)]);
+    if (s > best) best = s, ref = i;
+  }
+  if (best <= 0) return false;
+  const float* p = &r.table[ref * static_cast<std::size_t>(K)];
+  double pp = 0;
+  for (int k = 0; k < K; ++k) pp += double(p[k]) * p[k];
+  scale.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* t = &r.table[i * static_cast<std::size_t>(K)];
+    double tp = 0;
+    for (int k = 0; k < K; ++k) tp += double(t[k]) * p[k];
+    const double s = tp / pp;
+    for (int k = 0; k < K; ++k)
+      if (std::abs(t[k] - s * p[k]) > 1e-6 * std::sqrt(pp) + 1e-12) return false;
+    scale[i] = static_cast<float>(s);
+  }
+  float smax = 0;
+  for (float s : scale) smax = std::max(smax, std::abs(s));
+  for (float& s : scale) s /= smax;
+  profile.assign(p, p + K);
+  for (float& v : profile) v *= smax;
+  return true;
+}
+
+// A separable rotation rule with its scales brought to [-1, 1] (the profile takes the factor).
+bool shared_scale(const Rule& r, std::vector<float>& profile, std::vector<float>& scale) {
+  float smax = 0;
+  for (float s : r.table) smax = std::max(smax, std::abs(s));
+  if (!(smax > 0)) return false;
+  scale = r.table;
+  for (float& s : scale) s /= smax;
+  profile = r.profile;
+  for (float& v : profile) v *= smax;
+  return true;
+}
+
+}  // namespace
+
+bool turn_profile(const Rule& r, std::vector<float>& profile, std::vector<float>& scale) {
+  if (r.kind != RuleKind::rotation) return false;
+  return r.separable() ? shared_scale(r, profile, scale) : separable_table(r, profile, scale);
+}
 
 void interval_coverage(const Rule& rule, double F, std::span<double> c) {
   const int n = rule.intervals();

@@ -45,8 +45,8 @@ class Animator {
     // per border), and one scale per vertex.
     std::vector<float> slope[3], at_border[3];
     std::vector<float> scale;
-    Eigen::Vector3f axis[3];
-    Eigen::Vector3f pivot;
+    Eigen::Vector3f axis[3] = {Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX()};
+    Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
   };
   static void locate(const std::vector<float>& borders, double value, int& interval, double& offset) noexcept;
   static void turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, float* out, const float* neutral,

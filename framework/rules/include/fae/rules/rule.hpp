@@ -86,6 +86,12 @@ Eigen::Vector3d rule_effect(const Rule& rule, int vertex, const Eigen::Vector3d&
 // nothing on its side; one at it zeroes what the movement left past it; an infinite one skips.
 void hold_outside(Rule& rule, float low, float high);
 
+// A rotation rule as one angle law times a weight per vertex: profile (radians per FAP unit, per
+// interval) and scale (per vertex of the domain, largest |scale| = 1); false when its vertices'
+// angle tables are not proportional (within 1e-6 of the largest), or it is a displacement. What
+// the animator fuses and the rig (fae/rig/rig.hpp) turns as a joint.
+bool turn_profile(const Rule& rule, std::vector<float>& profile, std::vector<float>& scale);
+
 // A FAP's exact range over all its rules: the intersection of theirs ([-inf, inf] when it has
 // none), so between its ends every rule of the FAP does exactly what the FAP specifies.
 std::array<double, 2> exact_range(std::span<const Rule> rules, int fap);
