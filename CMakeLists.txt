@@ -66,6 +66,7 @@ get_property(stage_graph GLOBAL PROPERTY FAE_STAGE_GRAPH)
 file(WRITE ${CMAKE_BINARY_DIR}/generated/stage_graph.txt "${stage_graph}")  # for layout_test
 add_subdirectory(plugins)
 fae_generate_builtins()
+add_subdirectory(web)
 add_subdirectory(framework/cli)
 if(FAE_BUILD_TESTS)
   add_subdirectory(conformance)

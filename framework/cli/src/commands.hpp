@@ -59,6 +59,22 @@ struct RigCommandOptions {
 };
 int run_rig(const HostOptions& host, const RigCommandOptions& options);
 
+// fae view: the viewer folder, one rig per weighting playing the stream (docs/viewer.md).
+struct ViewOptions {
+  std::string model = "builtin";
+  std::string fdp;
+  std::string fap = "builtin";
+  std::optional<double> fps;
+  std::vector<std::string> fits{"symmetry"};
+  std::vector<std::string> weightings;  // empty: the model's
+  std::string output_dir = "fae-view";
+  std::int64_t max_frames = 0;
+  bool serve = false;
+  int port = 8080;
+  std::string viewer_dir;  // where index.html and viewer.js are; empty: the build's
+};
+int run_view(const HostOptions& host, const ViewOptions& options);
+
 // fae fit tables|check|apply|measure|derive (docs/fit.md).
 struct FitCommandOptions {
   std::vector<std::string> tables;  // check: files or shipped names

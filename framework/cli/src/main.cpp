@@ -222,6 +222,27 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-7, 1e-2))
       ->capture_default_str();
 
+  ViewOptions view;
+  auto* vw = app.add_subcommand("view",
+                                "Write a viewer folder: one rig per weighting playing a stream side by "
+                                "side, sliders, timeline, difference view (docs/viewer.md)");
+  vw->add_option("--model", view.model, "Semantics file, or builtin[:VERTICES[:SHAPE]]")
+      ->capture_default_str();
+  vw->add_option("--fdp", view.fdp, "Calibrate the model to this FDP (file, or target:NAME) first");
+  vw->add_option("--fap", view.fap, "FAP stream to play, or builtin")->capture_default_str();
+  vw->add_option("--fps", view.fps, "Frame rate when the stream gives none")->check(CLI::PositiveNumber);
+  vw->add_option("--fit", view.fits, "Fill-in plugins, as fae decode takes them")->capture_default_str();
+  vw->add_option("--weighting", view.weightings,
+                 "Weighting plugins to compare, comma-separated (default: the model's)")
+      ->delimiter(',');
+  vw->add_option("-o,--output", view.output_dir, "Folder to write")->capture_default_str();
+  vw->add_option("--frames", view.max_frames, "At most N frames of the stream")->check(CLI::PositiveNumber);
+  auto* serve = vw->add_option("--serve", view.port, "Then serve the folder on 127.0.0.1:PORT (default 8080)")
+                    ->expected(0, 1)
+                    ->default_str("8080");
+  vw->add_option("--viewer-dir", view.viewer_dir,
+                 "Take index.html and viewer.js from DIR (default: the build's)");
+
   auto* re = app.add_subcommand("render", "Draw a face model to a PNG picture (headless)");
   re->add_option("MODEL", rend.model, "Semantics file, or builtin[:VERTICES[:SHAPE]] (default: builtin)");
   re->add_option("-o,--output", rend.output, "PNG file to write")->required();
@@ -286,6 +307,10 @@ int main(int argc, char** argv) {
   if (ca->parsed()) return run_calibrate(host, cal);
   if (re->parsed()) return run_render(host, rend);
   if (rig->parsed()) return run_rig(host, rigc);
+  if (vw->parsed()) {
+    view.serve = serve->count() > 0;
+    return run_view(host, view);
+  }
   if (co->parsed()) return run_conformance_command(host, conf);
   if (mc->parsed()) return run_model_check(host, check);
   if (se->parsed()) {

@@ -18,7 +18,7 @@ Run fae(const std::string& args) { return testing::run_command(std::string(FAE_E
 TEST(Cli, HelpForTheCommandAndEverySubcommand) {
   auto r = fae("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* sub : {"plugins", "inspect", "decode", "model", "semantics", "render"}) {
+  for (const char* sub : {"plugins", "inspect", "decode", "model", "semantics", "render", "rig", "view"}) {
     EXPECT_TRUE(has(r.out, sub)) << r.out;
     auto s = fae(std::string(sub) + " --help");
     EXPECT_EQ(s.code, 0) << sub;
