@@ -5,6 +5,6 @@ if(FAE_BUILD_FUZZ OR NOT FAE_BUILD_TESTS)
   return()
 endif()
 add_executable(make_seeds EXCLUDE_FROM_ALL make_seeds.cpp)
-target_link_libraries(make_seeds PRIVATE fae::calibration fae::model fae::mesh fae::stream fae_plugin_fba
+target_link_libraries(make_seeds PRIVATE fae::calibration fae::rules fae::model fae::mesh fae::stream fae_plugin_fba
                       fae_plugin_fap_text)
 set_target_properties(make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

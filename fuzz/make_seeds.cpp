@@ -19,6 +19,7 @@
 #include "fae/model/head.hpp"
 #include "fae/model/model_io.hpp"
 #include "fae/model/xface_fdp.hpp"
+#include "fae/rules/rule_cache.hpp"
 #include "fae/stream/fap_source.hpp"
 #include "fba_test_util.hpp"
 
@@ -173,6 +174,34 @@ int main(int argc, char** argv) {
                 fs::copy_options::overwrite_existing);
   fs::remove_all(scratch);
   put(out / "fdp" / "head.yaml", format_fdp(extract_fdp(*head)));
+  // A small rule cache under the key fuzz_rule_cache reads with: a displacement and a turn on a
+  // few vertices, lip and lid contact, a joint limit.
+  {
+    fae::RuleSet r;
+    r.vertex_count = 8;
+    fae::Rule d;
+    d.fap = 31;
+    d.borders = {-100, 0, 100};
+    d.vertices = {0, 1, 2};
+    d.table.assign(3 * 2 * 3, 0.01f);
+    d.low = -100, d.high = 100;
+    fae::Rule t = d;
+    t.fap = 3;
+    t.kind = fae::RuleKind::rotation;
+    t.stage = fae::RuleStage::rigid_parts;
+    t.vertices = {3, 4};
+    t.table.assign(2 * 2, 1e-4f);
+    r.rules = {t, d};
+    r.count[3] = r.count[31] = 1;
+    r.lip_contact.knots = {{-1, 5, 6, 0}, {1, 6, 7, 0}};
+    r.lip_contact.followers = {{5, 1, 0, 0.5f, 1}};
+    r.lid_contact.eyes = {{19, 21, 1.0, -100, 100, -100, 100}};
+    fae::JointLimits::Joint j;
+    j.a = 31, j.b = 33, j.a_low = -100, j.a_high = 100, j.b_low = -100, j.b_high = 100;
+    j.reach.fill(0.8f);
+    r.joints.joints = {j};
+    put(out / "rule_cache" / "small.bin", fae::write_rule_cache(r, "fuzz", fae::Diagnostics{}));
+  }
   // The head's feature points for `fae semantics`: every other one by vertex, the rest by
   // position (moved a little off their vertex); and all by position, the file saying its axes
   // are turned (fuzz_feature_points reads them against the head as built).

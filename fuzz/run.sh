@@ -12,7 +12,7 @@ fi
 build=$1 make_seeds=$2 seconds=$3
 shift 3
 targets=("$@")
-((${#targets[@]})) || targets=(fba fap_text obj vrml ply semantics feature_points fdp xface_fdp)
+((${#targets[@]})) || targets=(fba fap_text obj vrml ply semantics feature_points fdp xface_fdp rule_cache)
 here=$(cd "$(dirname "$0")" && pwd)
 corpus=${FAE_CORPUS_DIR:-$here/../../shared/corpus}
 artifacts=${FAE_FUZZ_ARTIFACTS:-$PWD/fuzz-artifacts}

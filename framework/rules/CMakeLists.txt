@@ -9,6 +9,7 @@ fae_add_stage(rules DEPENDS core mesh model
     src/lip_contact.cpp
     src/reach.cpp
     src/rule.cpp
+    src/rule_cache.cpp
     src/rule_generation.cpp
     src/sound_mesh.cpp
     src/weight_families.cpp)
@@ -19,6 +20,8 @@ foreach(kind movement weighting)
   add_library(fae::${kind}_interface ALIAS fae_${kind}_interface)
   target_link_libraries(fae_${kind}_interface INTERFACE fae::rules)
 endforeach()
+
+fae_add_fuzz_target(rule_cache SOURCES tests/fuzz_rule_cache.cpp LIBS fae::rules)
 
 if(FAE_BUILD_TESTS)
   fae_add_test(rules_test SOURCES tests/fold_certificate_test.cpp tests/reach_test.cpp LIBS fae::rules)

@@ -31,7 +31,7 @@ int run_rig(const HostOptions& host, const RigCommandOptions& o) {
   }
   RuleOptions rule_options;
   rule_options.weighting = o.weighting;
-  auto rules = generate_rules(*model, registry, rule_options, diag);
+  auto rules = model_rules(*model, o.model, registry, rule_options, o.cache, diag, host);
   if (!rules) return fail(rules.error());
   const auto t1 = std::chrono::steady_clock::now();
   RigOptions rig_options;

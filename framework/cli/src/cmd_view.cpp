@@ -126,7 +126,7 @@ int run_view(const HostOptions& host, const ViewOptions& o) {
     for (const std::string& w : weightings) {
       RuleOptions ro;
       ro.weighting = w;
-      const RuleSet rules = take(generate_rules(model, registry, ro, diag));
+      const RuleSet rules = take(model_rules(model, o.model, registry, ro, o.cache, diag, host));
       const Rig rig = take(make_rig(model.mesh, rules));
       for (const auto& t : rig.targets) rigged[std::size_t(t.fap)] = true;
       for (const auto& j : rig.joints)

@@ -7,6 +7,7 @@
 
 #include "fae/calibration/calibration.hpp"
 #include "fae/calibration/fdp.hpp"
+#include "fae/rules/rule_generation.hpp"
 #include "host.hpp"
 
 namespace fae::cli {
@@ -46,8 +47,15 @@ struct DecodeOptions {
   std::string view = "front";
   int width = 480, height = 480;
   std::int64_t max_frames = 0;  // 0: all
+  bool cache = true;            // keep and reuse generated rules (fae/rules/rule_cache.hpp)
 };
 int run_decode(const HostOptions& host, const DecodeOptions& options);
+
+// The rules of a model through the rule cache (beside the model file, or the user's cache
+// folder; off with --no-cache); says on stdout where they came from unless quiet.
+Expected<RuleSet> model_rules(const FaceModel& model, const std::string& model_source,
+                              const Registry& registry, const RuleOptions& options, bool cache,
+                              Diagnostics& diagnostics, const HostOptions& host);
 
 // fae rig: the model's rules as a glTF 2.0 rig (docs/rig.md).
 struct RigCommandOptions {
@@ -56,6 +64,7 @@ struct RigCommandOptions {
   std::string weighting;
   std::string output = "rig.glb";
   double tolerance = 5e-5;  // of the head's height
+  bool cache = true;
 };
 int run_rig(const HostOptions& host, const RigCommandOptions& options);
 
@@ -72,6 +81,7 @@ struct ViewOptions {
   bool serve = false;
   int port = 8080;
   std::string viewer_dir;  // where index.html and viewer.js are; empty: the build's
+  bool cache = true;
 };
 int run_view(const HostOptions& host, const ViewOptions& options);
 

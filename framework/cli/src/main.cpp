@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
   dec->add_option("--width", decode.width, "Picture width")->check(CLI::Range(16, 4096));
   dec->add_option("--height", decode.height, "Picture height")->check(CLI::Range(16, 4096));
   dec->add_option("--frames", decode.max_frames, "Decode at most N frames")->check(CLI::PositiveNumber);
+  dec->add_flag("!--no-cache", decode.cache,
+                "Make the rules anew and keep none (default: kept beside the model, or in ~/.cache/fae, "
+                "and reused)");
 
   dec->add_option(
       "--fdp", decode.fdp,
@@ -221,6 +224,7 @@ int main(int argc, char** argv) {
                   "Largest distance of a morph target's chord from its rule's path, in head heights")
       ->check(CLI::Range(1e-7, 1e-2))
       ->capture_default_str();
+  rig->add_flag("!--no-cache", rigc.cache, "Make the rules anew and keep none");
 
   ViewOptions view;
   auto* vw = app.add_subcommand("view",
@@ -240,6 +244,7 @@ int main(int argc, char** argv) {
   auto* serve = vw->add_option("--serve", view.port, "Then serve the folder on 127.0.0.1:PORT (default 8080)")
                     ->expected(0, 1)
                     ->default_str("8080");
+  vw->add_flag("!--no-cache", view.cache, "Make the rules anew and keep none");
   vw->add_option("--viewer-dir", view.viewer_dir,
                  "Take index.html and viewer.js from DIR (default: the build's)");
 

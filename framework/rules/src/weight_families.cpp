@@ -41,7 +41,9 @@ void share_families(const FaceModel& model, const std::array<std::vector<int>, k
       members.push_back({n, model.mesh.V.row(fpv).transpose(), fpv});
       for (std::size_t i = 0; i < dom.size(); ++i) at[dom[i]].push_back({members.size() - 1, i});
     }
-    for (const auto& [v, slots] : at) {
+    for (const auto& entry : at) {
+      const auto v = entry.first;  // (a plain name: clang 14 cannot capture a structured binding)
+      const auto& slots = entry.second;
       if (slots.size() < 2) continue;
       float envelope = 0;
       for (const Slot& s : slots)
