@@ -4,7 +4,7 @@
 # the heads given (default: builtin:10000 and quad). Each face is one frame of a .fap written
 # here, decoded by `fae decode` and labelled and joined by ffmpeg (drawtext needs a font:
 # DejaVu Sans, Debian's fonts-dejavu-core). Each picture is cropped to the face (the middle 56%
-# across, from 12% below the top).
+# across, 60% down from 14% below the top) with its label under it.
 # Usage: tools/expression_sheets.sh FAE_EXE OUT_DIR [HEAD...]
 set -euo pipefail
 fae=$1 out=$2
@@ -42,8 +42,9 @@ sheet() {  # sheet NAME COLUMNS LABELS... : frames of $tmp/d/frames joined, labe
   local labels=("$@") n=${#labels[@]} inputs=() filter="" layout=""
   for ((k = 0; k < n; ++k)); do
     inputs+=(-i "$tmp/d/frames/frame_$(printf %06d $k).png")
-    filter+="[$k:v]crop=w=iw*0.56:h=ih*0.56:x=iw*0.22:y=ih*0.12,scale=300:300,drawtext=fontfile=$font:text='${labels[k]}':x=(w-text_w)/2:y=h-th-10:fontsize=22:fontcolor=white[l$k];"
-    layout+="$((k % columns * 300))_$((k / columns * 300))|"
+    filter+="[$k:v]crop=w=iw*0.56:h=ih*0.6:x=iw*0.22:y=ih*0.14,scale=300:320,pad=300:352:0:0:0x202329,"
+    filter+="drawtext=fontfile=$font:text='${labels[k]}':x=(w-text_w)/2:y=324:fontsize=22:fontcolor=white[l$k];"
+    layout+="$((k % columns * 300))_$((k / columns * 352))|"
   done
   for ((k = 0; k < n; ++k)); do filter+="[l$k]"; done
   filter+="xstack=inputs=$n:layout=${layout%|}"

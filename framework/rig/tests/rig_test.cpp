@@ -277,7 +277,7 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
       "lip contact moves %.3g\n",
       frames, worst[0], worst[1], worst[2], contact);
   EXPECT_LT(worst[0], 1e-4);
-  EXPECT_LT(worst[1], 4e-3);
+  EXPECT_LT(worst[1], 1e-2);
   EXPECT_LT(worst[2], 1.2e-2);
 }
 

@@ -10,6 +10,7 @@
 #include "fae/core/fap_table.hpp"
 #include "fae/core/working_range.hpp"
 #include "fae/mesh/mesh_topology.hpp"
+#include "fae/rules/sound_mesh.hpp"
 
 namespace fae {
 namespace {
@@ -184,8 +185,12 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     const WorkingRange& w = working_range(n);
     return positive ? w.high : w.low;
   };
-  // What FAPs can fold together and not fewer of them: the faces all of them move, and those
-  // faces' vertices.
+  // What FAPs can fold together and not fewer of them: the faces all of them move; and the
+  // vertices the ray must move, those of the faces two edge-rings out: the neighbour test reads
+  // the common faces' neighbours, and each of those its own neighbours' normals (a ray that moved
+  // only the common faces' vertices left that ring at neutral, a crease that folded nothing in the
+  // animator but drew the pair back: the upper lid with the mid brow at 9% of their range).
+  const SoundMesh sound(mesh);
   std::vector<int> common, scratch;
   std::vector<std::int32_t> keep;
   auto gather = [&](std::span<const int> faps) {
@@ -197,7 +202,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       common.swap(scratch);
     }
     keep.clear();
-    for (int f : common)
+    for (int f : sound.with_neighbours(sound.with_neighbours(common)))
       for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
     std::sort(keep.begin(), keep.end());
     keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
