@@ -332,5 +332,37 @@ TEST(JointLimits, DrawPairsBackAlongTheirRay) {
   EXPECT_EQ(b, -50);
 }
 
+// A triple beyond its reach along one of its octant's rays is drawn back onto it, whichever ray
+// (not only the diagonal); inside every ray it is left alone; with one of the three at 0 the pairs
+// decide.
+TEST(JointLimits, DrawTriplesBackAlongEachOfTheirRays) {
+  JointLimits::Triple t;
+  t.fap = {32, 37, 38};
+  t.low = {-100, -100, -100};
+  t.high = {100, 100, 100};
+  t.reach.fill(1.0f);
+  const int octant = 3;  // 32 negative, 37 and 38 positive
+  for (int k = 0; k < JointLimits::kDirections; ++k)
+    t.reach[std::size_t(octant * JointLimits::kDirections + k)] = 0.3f;
+  for (const auto& e : kTripleDirections) {
+    double a = -80 * e[0], b = 80 * e[1], c = 80 * e[2];  // 0.8 of the way out along the ray
+    JointLimits::apply(t, {&a, &b, &c});
+    EXPECT_NEAR(a, -30 * e[0], 1e-5);  // (the reach is a float)
+    EXPECT_NEAR(b, 30 * e[1], 1e-5);
+    EXPECT_NEAR(c, 30 * e[2], 1e-5);
+  }
+  double a = -25, b = 20, c = 28;  // inside every ray's 0.3
+  JointLimits::apply(t, {&a, &b, &c});
+  EXPECT_EQ(a, -25);
+  EXPECT_EQ(c, 28);
+  a = -90, b = 90, c = 0;
+  JointLimits::apply(t, {&a, &b, &c});
+  EXPECT_EQ(a, -90);
+  EXPECT_EQ(b, 90);
+  a = 90, b = 90, c = 90;  // octant +++: reach 1
+  JointLimits::apply(t, {&a, &b, &c});
+  EXPECT_EQ(a, 90);
+}
+
 }  // namespace
 }  // namespace fae

@@ -62,9 +62,26 @@ void JointLimits::apply(const Triple& t, std::array<double*, 3> v) noexcept {
     octant |= (x[i] > 0 ? 4 : 0) >> i;
   }
   const double lo = std::min({u[0], u[1], u[2]}), hi = std::max({u[0], u[1], u[2]});
-  // The diagonal's reach, relaxing to 1 as the point leaves the diagonal (the pairs' joints
-  // take over there).
-  const double allowed = 1 - (1 - double(t.reach[static_cast<std::size_t>(octant)])) * lo / hi;
+  const float* reach = &t.reach[static_cast<std::size_t>(octant * kDirections)];
+  if (hi <= *std::min_element(reach, reach + kDirections)) return;  // inside every ray's reach
+  // The point's direction d = u / hi; the reach there from the sampled directions, weighted by
+  // inverse squared distance (exact at each), relaxing to 1 as d's smallest part goes from 1/2 to
+  // 0 (a FAP near 0: the pairs' joints take over).
+  double sum = 0, weight = 0;
+  for (int k = 0; k < kDirections; ++k) {
+    const auto& e = kTripleDirections[static_cast<std::size_t>(k)];
+    double d2 = 0;
+    for (std::size_t i = 0; i < 3; ++i) d2 += (u[i] / hi - e[i]) * (u[i] / hi - e[i]);
+    const double r = reach[k];
+    if (d2 < 1e-12) {
+      sum = r, weight = 1;
+      break;
+    }
+    sum += r / d2;
+    weight += 1 / d2;
+  }
+  const double fade = std::min(1.0, 2 * lo / hi);
+  const double allowed = 1 - (1 - sum / weight) * fade;
   if (!(hi > allowed * (1 + 1e-9))) return;
   for (std::size_t i = 0; i < 3; ++i) *v[i] = x[i] * allowed / hi;
 }
@@ -214,7 +231,9 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     for (std::size_t i = 0; i < faps.size(); ++i) rs[i] = of[static_cast<std::size_t>(faps[i])];
     const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, &keep);
     FoldOptions options;
-    options.neighbour_samples = 4;  // a ray is a short path; the pairs' rays are many
+    // A pair's ray is a short path, and there are many: 4 samples of the neighbour test. A
+    // triple's rays, seven an octant, are read by the area alone.
+    options.neighbour_samples = faps.size() == 2 ? 4 : 0;
     return static_cast<float>(std::clamp(certifier.certify(ray, common, 0, 1, options).high, 0.0, 1.0));
   };
 
@@ -247,7 +266,9 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
         limited[std::size_t(a)][std::size_t(b)] = limited[std::size_t(b)][std::size_t(a)] = true;
       }
     }
-  // Triples whose pairs are all limited, along each octant's diagonal.
+  // Triples that all meet with at least two of their pairs limited (a brow's inner raise with both
+  // squeezes: the squeezes alone stay sound where all three turn a face between the brows), along
+  // each octant's kTripleDirections.
   for (int a = kFirstLowLevelFap; a <= kFapCount; ++a)
     for (int b = a + 1; b <= kFapCount; ++b) {
       if (!meets[std::size_t(a)][std::size_t(b)]) continue;
@@ -255,7 +276,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
         if (!meets[std::size_t(a)][std::size_t(c)] || !meets[std::size_t(b)][std::size_t(c)] ||
             limited[std::size_t(a)][std::size_t(b)] + limited[std::size_t(a)][std::size_t(c)] +
                     limited[std::size_t(b)][std::size_t(c)] <
-                3)
+                2)
           continue;
         JointLimits::Triple t;
         t.fap = {a, b, c};
@@ -263,12 +284,15 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
           t.low[i] = end_of(t.fap[i], false), t.high[i] = end_of(t.fap[i], true);
         if (!gather(t.fap)) continue;
         bool any = false;
-        for (int octant = 0; octant < 8; ++octant) {
-          const double ends[] = {end_of(a, octant & 4), end_of(b, octant & 2), end_of(c, octant & 1)};
-          const float f = ends[0] != 0 && ends[1] != 0 && ends[2] != 0 ? reach(t.fap, ends) : 1.0f;
-          t.reach[std::size_t(octant)] = f;
-          any = any || f < 1;
-        }
+        for (int octant = 0; octant < 8; ++octant)
+          for (int k = 0; k < JointLimits::kDirections; ++k) {
+            const auto& e = kTripleDirections[std::size_t(k)];
+            const double ends[] = {e[0] * end_of(a, octant & 4), e[1] * end_of(b, octant & 2),
+                                   e[2] * end_of(c, octant & 1)};
+            const float f = ends[0] != 0 && ends[1] != 0 && ends[2] != 0 ? reach(t.fap, ends) : 1.0f;
+            t.reach[std::size_t(octant * JointLimits::kDirections + k)] = f;
+            any = any || f < 1;
+          }
         if (any) out.triples.push_back(t);
       }
     }

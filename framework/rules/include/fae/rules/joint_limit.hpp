@@ -27,12 +27,16 @@ struct JointLimits {
     // to the square's edge that stays sound (1 on the axes, not stored).
     std::array<float, 4 * kAngles> reach{};
   };
-  // Three FAPs whose domains move a face in common (a brow's two raises and its squeeze), swept
-  // along the diagonal of each octant of their ranges' cube.
+  // Three FAPs whose domains move a face in common (a brow's two raises and its squeeze), each
+  // octant of their ranges' cube certified along kDirections rays: its diagonal and the six
+  // whose components are 1 or 1/2 of the way to the cube's faces (kTripleDirections).
+  static constexpr int kDirections = 4;
   struct Triple {
     std::array<int, 3> fap{};
     std::array<double, 3> low{}, high{};
-    std::array<float, 8> reach{};  // per octant (signs of the three, first FAP's the high bit)
+    // Per octant (signs of the three, first FAP's the high bit), per direction: the fraction of
+    // the way to the cube's face that stays sound.
+    std::array<float, 8 * kDirections> reach{};
   };
   std::vector<Joint> joints;
   std::vector<Triple> triples;
@@ -54,6 +58,11 @@ struct JointLimits {
 
 // The joints of a rule set (rules in any order): pairs and triples of rules (but the head's) that
 // move a face in common.
+// The directions of a triple's rays within an octant, as fractions of each FAP's end (largest
+// component 1).
+inline constexpr std::array<std::array<double, 3>, JointLimits::kDirections> kTripleDirections{
+    {{1, 1, 1}, {1, 1, 0.5}, {1, 0.5, 1}, {0.5, 1, 1}}};
+
 JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifier& certifier);
 
 // A rule as a displacement rule: itself, or a turn as the piecewise-linear path through its
