@@ -170,11 +170,14 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       fmt::print("decoded {} frames of {} ({} fps) on {} ({} vertices)\n", frames,
                  o.fap.empty() || o.fap == "builtin" ? std::string("the built-in sequence") : o.fap, info.fps,
                  o.model, animator.vertex_count());
-      fmt::print("rules: {} for {} FAPs in {:.2f} s; animation {:.3f} ms a frame; {:.1f} s in all\n",
-                 rules.rules.size(),
-                 std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
-                 std::chrono::duration<double>(t1 - t0).count(),
-                 frames ? 1000 * animate_s / double(frames) : 0.0, total);
+      fmt::print(
+          "rules: {} for {} FAPs, model and rules ready in {:.2f} s; animation {:.3f} ms a frame; {:.1f} s "
+          "in "
+          "all\n",
+          rules.rules.size(),
+          std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
+          std::chrono::duration<double>(t1 - t0).count(), frames ? 1000 * animate_s / double(frames) : 0.0,
+          total);
       for (const std::string& line : written) fmt::print("wrote {}\n", line);
       if (rigged)
         for (const std::string& note : rig->notes) fmt::print("  rig: {}\n", note);
