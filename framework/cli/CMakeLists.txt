@@ -15,7 +15,8 @@ add_executable(fae
   src/cmd_fdp.cpp
   src/cmd_fit.cpp
   src/cmd_fit_derive.cpp
-  src/fit_chain.cpp)
+  src/fit_chain.cpp
+  src/model_rules.cpp)
 target_link_libraries(fae PRIVATE fae::core fae::mesh fae::stream fae::model fae::rules fae::animation
                       fae::calibration fae::render fae::sinks fae::rig fae::conformance fae::builtins CLI11::CLI11 yaml-cpp)
 set_target_properties(fae PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -50,10 +50,6 @@ class Rig {
     this.scene.add(sun);
     this.root = gltf.scene;
     this.scene.add(this.root);
-    if (params.get('lambert') === '1')
-      this.root.traverse((o) => {
-        if (o.isMesh) o.material = new THREE.MeshLambertMaterial({ color: o.material.color });
-      });
     this.meshes = [];
     this.root.traverse((o) => {
       if (o.isMesh) this.meshes.push(o);
@@ -193,7 +189,7 @@ const stream = data.stream;
 const duration = stream && stream.times.length ? stream.times[stream.times.length - 1] : 0;
 
 const canvas = $('view');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: params.get('aa') !== '0', preserveDrawingBuffer: params.get('pdb') === '1' });
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: params.get('aa') !== '0', preserveDrawingBuffer: false });
 renderer.setPixelRatio(1);
 
 // The camera FAE's renderer uses for decode's pictures: the neutral's bounding sphere, 1.1 times
@@ -381,13 +377,11 @@ function tick(now) {
   render();
   state.frameMs = performance.now() - start;
   state.drawn++;
-  const t1 = performance.now();
   const f = frameIndex(state.time);
   $('clock').textContent = state.posing ? 'posed by the sliders'
     : `frame ${f} / ${stream ? stream.times.length - 1 : 0}, ${state.time.toFixed(2)} s`;
   $('frame-ms').textContent = `${state.frameMs.toFixed(1)} ms a frame`;
   drawTimeline();
-  state.timelineMs = performance.now() - t1;
   requestAnimationFrame(tick);
 }
 

@@ -12,7 +12,6 @@
 #include "fae/animation/animator.hpp"
 #include "fae/model/model_source.hpp"
 #include "fae/rig/rig.hpp"
-#include "fae/rules/rule_cache.hpp"
 #include "fae/rules/rule_generation.hpp"
 #include "fae/sinks/frame_sink.hpp"
 #include "fae/sinks/progress.hpp"
@@ -48,23 +47,6 @@ void check(Expected<void> e, const Diagnostics& diag, const HostOptions& host) {
 }
 
 }  // namespace
-
-Expected<RuleSet> model_rules(const FaceModel& model, const std::string& model_source,
-                              const Registry& registry, const RuleOptions& options, bool cache,
-                              Diagnostics& diagnostics, const HostOptions& host) {
-  RuleCacheOptions c;
-  c.enabled = cache;
-  c.directory = default_rule_cache_directory(model_source);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto got = cached_rules(model, registry, options, diagnostics, c);
-  if (!got) return got.error();
-  if (got->not_kept)
-    diagnostics.warn(got->file.string(), got->not_kept->message + " (the rules are not kept)");
-  if (!host.quiet && cache)
-    fmt::print("rules {} {} ({:.2f} s)\n", got->hit ? "read from" : "made and kept in", got->file.string(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  return std::move(got->rules);
-}
 
 int run_decode(const HostOptions& host, const DecodeOptions& o) {
   try {

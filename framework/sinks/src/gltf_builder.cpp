@@ -236,24 +236,33 @@ Expected<void> write_file(const std::filesystem::path& file, Builder& builder,
     out.write(json);
     return out.close();
   }
-  // GLB: 12-byte header, JSON chunk (padded with spaces), BIN chunk (4-byte aligned already).
-  const std::uint64_t json_padded = (json.size() + 3) / 4 * 4;
-  const std::uint64_t total = 12 + 8 + json_padded + 8 + bin.size();
-  if (total > 0xFFFFFFFFull)
-    return make_error(ErrorCode::unsupported,
-                      fmt::format("{}: {} bytes do not fit in a .glb (at most 4 GiB): write a .gltf instead",
-                                  file.string(), total));
+  auto head = glb_head(json, bin.size());
+  if (!head) return make_error(head.error().code, file.string() + ": " + head.error().message);
   if (auto ok = out.open(file); !ok) return ok;
-  const std::uint32_t header[3] = {0x46546C67u, 2u, static_cast<std::uint32_t>(total)};
-  out.write(header, sizeof header);
-  const std::uint32_t json_chunk[2] = {static_cast<std::uint32_t>(json_padded), 0x4E4F534Au};
-  out.write(json_chunk, sizeof json_chunk);
-  out.write(json);
-  out.write(std::string(json_padded - json.size(), ' '));
-  const std::uint32_t bin_chunk[2] = {static_cast<std::uint32_t>(bin.size()), 0x004E4942u};
-  out.write(bin_chunk, sizeof bin_chunk);
+  out.write(*head);
   out.write(bin.data(), bin.size());
   return out.close();
+}
+
+Expected<std::string> glb_head(const std::string& json, std::uint64_t bin_bytes) {
+  const std::uint64_t json_padded = (json.size() + 3) / 4 * 4;
+  const std::uint64_t total = 12 + 8 + json_padded + 8 + bin_bytes;
+  if (total > 0xFFFFFFFFull)
+    return make_error(
+        ErrorCode::unsupported,
+        fmt::format("{} bytes do not fit in a .glb (at most 4 GiB): write a .gltf instead", total));
+  std::string head;
+  auto put = [&](std::uint32_t v) { head.append(reinterpret_cast<const char*>(&v), 4); };
+  put(0x46546C67u);  // "glTF"
+  put(2u);
+  put(static_cast<std::uint32_t>(total));
+  put(static_cast<std::uint32_t>(json_padded));
+  put(0x4E4F534Au);  // "JSON"
+  head += json;
+  head.append(json_padded - json.size(), ' ');
+  put(static_cast<std::uint32_t>(bin_bytes));
+  put(0x004E4942u);  // "BIN"
+  return head;
 }
 
 }  // namespace fae::gltf

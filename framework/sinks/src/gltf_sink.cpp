@@ -269,22 +269,11 @@ class GltfSink final : public FrameSink {
       out.write(json);
       if (auto ok = out.close(); !ok) return fail(ok.error());
     } else {
-      // GLB: 12-byte header, JSON chunk (padded with spaces), BIN chunk (4-byte aligned already).
-      const std::uint64_t json_padded = (json.size() + 3) / 4 * 4;
-      const std::uint64_t total = 12 + 8 + json_padded + 8 + buffer_bytes;
-      if (total > 0xFFFFFFFFull)
-        return check_.error(
-            ErrorCode::unsupported,
-            fmt::format("{} bytes do not fit in a .glb (at most 4 GiB): write a .gltf instead", total));
+      auto head = gltf::glb_head(json, buffer_bytes);
+      if (!head) return check_.error(head.error().code, head.error().message);
+      const std::uint64_t total = head->size() + buffer_bytes;
       if (auto ok = out.open(options_.file); !ok) return fail(ok.error());
-      const std::uint32_t header[3] = {0x46546C67u, 2u, static_cast<std::uint32_t>(total)};
-      out.write(header, sizeof header);
-      const std::uint32_t json_chunk[2] = {static_cast<std::uint32_t>(json_padded), 0x4E4F534Au};
-      out.write(json_chunk, sizeof json_chunk);
-      out.write(json);
-      out.write(std::string(json_padded - json.size(), ' '));
-      const std::uint32_t bin_chunk[2] = {static_cast<std::uint32_t>(buffer_bytes), 0x004E4942u};
-      out.write(bin_chunk, sizeof bin_chunk);
+      out.write(*head);
       if (auto ok = copy_frames(out); !ok) {
         out.discard();
         return fail(ok.error());

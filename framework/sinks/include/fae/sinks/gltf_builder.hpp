@@ -98,6 +98,10 @@ class Builder {
 Expected<void> write_file(const std::filesystem::path& file, Builder& builder,
                           std::span<const std::uint8_t> bin);
 bool is_glb(const std::filesystem::path& file);
+// What a .glb holds before its binary data: the 12-byte header, the JSON chunk (padded with
+// spaces) and the BIN chunk's header, for `json` and bin_bytes (4-byte aligned) of binary.
+// Error: more than the 4 GiB a .glb can hold.
+Expected<std::string> glb_head(const std::string& json, std::uint64_t bin_bytes);
 // `<stem>.bin`, percent-encoded as a URI.
 std::string bin_uri(const std::filesystem::path& file);
 
