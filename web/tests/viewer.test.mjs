@@ -3,7 +3,8 @@
 // the viewer folder (`fae view`, two weightings) and FAE's own picture of frame N (`fae decode`).
 // Checks: the page loads with no console error; frame N as the page draws it covers the same
 // pixels as FAE's picture (silhouette overlap, intersection over union, >= 0.98); moving a slider
-// moves the mesh; the two rigs play in sync; the difference view colours by a non-zero distance.
+// moves the mesh; the page's CPU skinning is three.js's; the two rigs play in sync; the
+// difference view colours by a non-zero distance.
 // Prints a JSON line of what it measured, the page's frame rate among it (not asserted).
 // Usage: node viewer.test.mjs VIEW_DIR FAE_FRAME_PNG FRAME WIDTH HEIGHT
 import { readFile } from 'node:fs/promises';
@@ -102,6 +103,17 @@ try {
   check(moved.count > 20 && moved.most > 0.02 * moved.head_height,
     `open_jaw slider at ${moved.value}: ${moved.count} sampled vertices moved, the most by ` +
     `${(moved.most / moved.head_height).toFixed(3)} head heights`);
+  // The page's skinning (on the CPU) is three.js's: head, jaw and eyes turned by the sliders.
+  const skinning = await page.evaluate(() => {
+    for (const f of [3, 23, 48, 49, 50]) {
+      const input = document.querySelector(`#sliders input[data-fap="${f}"]`);
+      input.value = input.max;
+      input.dispatchEvent(new Event('input'));
+    }
+    return window.fae.skinningError(0) / window.FAE_DATA.head_height;
+  });
+  measured.skinning_error_head_heights = skinning;
+  check(skinning < 1e-5, `CPU skinning against three.js's SkinnedMesh: largest distance ${skinning.toExponential(2)} head heights < 1e-5`);
   await page.click('#reset');
 
   // Playing: both rigs at the same time, and time advanced.

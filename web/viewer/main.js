@@ -95,14 +95,16 @@ class Rig {
       this.action = this.mixer.clipAction(this.clip);
       this.action.play();
     }
+    // The mesh the file has (skinned, its morph weights and bones driven by the animation) is
+    // not drawn: a software rasteriser (headless Chromium's SwiftShader) pays for every target a
+    // shader visits and for every bone texel, so morph targets (each target's moved vertices
+    // only) and skinning are applied here, on the CPU, into a plain mesh that is drawn instead,
+    // with diffuse (Lambert) shading.
     this.skinned = this.meshes[0];
     this.count = this.skinned.geometry.attributes.position.count;
-    // Morph targets on the CPU: a shader would visit every target at every vertex (hundreds: the
-    // lids' and brows' chords), while a frame's weights move a few hundred vertices each. Each
-    // target is kept as its moved vertices and deltas; the positions are rewritten when the
-    // weights change, and the GPU only skins.
     const g = this.skinned.geometry;
     this.neutral = g.attributes.position.array.slice();
+    this.morphed = new Float32Array(this.neutral.length);
     this.sparse = (g.morphAttributes.position || []).map((a) => {
       const idx = [], val = [];
       for (let i = 0; i < a.count; ++i) {
@@ -112,8 +114,33 @@ class Rig {
       return { idx: Uint32Array.from(idx), val: Float32Array.from(val) };
     });
     g.morphAttributes = {};
-    g.attributes.position.setUsage(THREE.DynamicDrawUsage);
+    const shown = new THREE.BufferGeometry();
+    const position = new THREE.BufferAttribute(this.neutral.slice(), 3);
+    position.setUsage(THREE.DynamicDrawUsage);
+    shown.setAttribute('position', position);
+    shown.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(this.neutral.length), 3));
+    if (g.attributes.uv) shown.setAttribute('uv', g.attributes.uv);
+    shown.setIndex(g.index);
+    for (const group of g.groups) shown.addGroup(group.start, group.count, group.materialIndex);
+    const diffuse = (m) => new THREE.MeshLambertMaterial({
+      name: m.name, color: m.color, map: m.map || null, side: m.side,
+      transparent: m.transparent, opacity: m.opacity, alphaTest: m.alphaTest,
+    });
+    const materials = this.skinned.material;
+    this.shown = new THREE.Mesh(shown, Array.isArray(materials) ? materials.map(diffuse) : diffuse(materials));
+    this.shown.position.copy(this.skinned.position);
+    this.shown.quaternion.copy(this.skinned.quaternion);
+    this.shown.scale.copy(this.skinned.scale);
+    this.skinned.parent.add(this.shown);
+    this.skinned.visible = false;
+    // Linear blend skinning as the glTF skin defines it (three's SkinnedMesh, attached mode):
+    // bindMatrix⁻¹ · Σ wⱼ · boneMatrixⱼ · bindMatrix · p, with boneMatrixⱼ = joint world · inverse bind.
+    this.skin = this.skinned.isSkinnedMesh ? {
+      joints: g.attributes.skinIndex.array, weights: g.attributes.skinWeight.array,
+      skeleton: this.skinned.skeleton, matrices: new Float32Array(16 * this.skinned.skeleton.bones.length),
+    } : null;
     this.applied = null;
+    this.appliedBones = null;
   }
 
   // The stream's pose at time t (the glTF animation, as FAE wrote it).
@@ -141,18 +168,23 @@ class Rig {
     }
   }
 
-  // Vertex i as drawn: morph targets, then skinning (three's getVertexPosition does both); call
-  // update() first after a change of pose.
   update() {
     this.morph();
-    this.root.updateMatrixWorld(true);
   }
 
-  // The positions for the mesh's current morph weights (skipped when they have not changed).
+  // The positions for the mesh's current morph weights and joints (skipped when neither has
+  // changed), and their normals.
   morph() {
-    const w = this.skinned.morphTargetInfluences;
-    if (!w || (this.applied && w.every((x, i) => x === this.applied[i]))) return;
-    const attr = this.skinned.geometry.attributes.position, p = attr.array;
+    const w = this.skinned.morphTargetInfluences || [];
+    let bones = null;
+    if (this.skin) {
+      this.root.updateMatrixWorld(true);
+      this.skin.skeleton.update();
+      bones = this.skin.skeleton.boneMatrices;
+    }
+    const same = (a, b) => a && a.length === b.length && b.every((x, i) => x === a[i]);
+    if (same(this.applied, w) && (!bones || same(this.appliedBones, bones))) return;
+    const p = this.morphed;
     p.set(this.neutral);
     w.forEach((weight, k) => {
       if (weight === 0) return;
@@ -164,12 +196,46 @@ class Rig {
         p[o + 2] += weight * val[3 * j + 2];
       }
     });
+    const attr = this.shown.geometry.attributes.position, out = attr.array;
+    if (bones) this.skinInto(out, p, bones);
+    else out.set(p);
     attr.needsUpdate = true;
-    this.skinned.geometry.computeVertexNormals();
+    this.shown.geometry.computeVertexNormals();
     this.applied = w.slice();
+    this.appliedBones = bones ? bones.slice() : null;
   }
+
+  skinInto(out, p, bones) {
+    const { joints, weights, matrices } = this.skin;
+    const bind = this.skinned.bindMatrix, unbind = this.skinned.bindMatrixInverse;
+    const m = new THREE.Matrix4(), b = new THREE.Matrix4();
+    for (let j = 0; j < matrices.length / 16; ++j) {
+      b.fromArray(bones, 16 * j);
+      m.multiplyMatrices(unbind, b).multiply(bind);
+      m.toArray(matrices, 16 * j);
+    }
+    const n = p.length / 3;
+    for (let i = 0; i < n; ++i) {
+      const x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+      let X = 0, Y = 0, Z = 0;
+      for (let k = 0; k < 4; ++k) {
+        const wk = weights[4 * i + k];
+        if (wk === 0) continue;
+        const e = 16 * joints[4 * i + k];
+        X += wk * (matrices[e] * x + matrices[e + 4] * y + matrices[e + 8] * z + matrices[e + 12]);
+        Y += wk * (matrices[e + 1] * x + matrices[e + 5] * y + matrices[e + 9] * z + matrices[e + 13]);
+        Z += wk * (matrices[e + 2] * x + matrices[e + 6] * y + matrices[e + 10] * z + matrices[e + 14]);
+      }
+      out[3 * i] = X;
+      out[3 * i + 1] = Y;
+      out[3 * i + 2] = Z;
+    }
+  }
+
+  // Vertex i as drawn (morph targets, then skinning), in the mesh's frame; call update() first
+  // after a change of pose.
   vertex(i, out = new THREE.Vector3()) {
-    return this.skinned.getVertexPosition(i, out);
+    return out.fromArray(this.shown.geometry.attributes.position.array, 3 * i);
   }
 }
 
@@ -189,7 +255,17 @@ const stream = data.stream;
 const duration = stream && stream.times.length ? stream.times[stream.times.length - 1] : 0;
 
 const canvas = $('view');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: params.get('aa') !== '0', preserveDrawingBuffer: false });
+// Multisampling doubles a software rasteriser's frame (SwiftShader, llvmpipe: no GPU), so it is
+// on by default only with a GPU; ?aa=1 or ?aa=0 chooses.
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  if (gl) gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+const antialias = params.has('aa') ? params.get('aa') !== '0' : !softwareRenderer();
+const renderer = new THREE.WebGLRenderer({ canvas, antialias, preserveDrawingBuffer: false });
 renderer.setPixelRatio(1);
 
 // The camera FAE's renderer uses for decode's pictures: the neutral's bounding sphere, 1.1 times
@@ -380,7 +456,7 @@ function tick(now) {
   const f = frameIndex(state.time);
   $('clock').textContent = state.posing ? 'posed by the sliders'
     : `frame ${f} / ${stream ? stream.times.length - 1 : 0}, ${state.time.toFixed(2)} s`;
-  $('frame-ms').textContent = `${state.frameMs.toFixed(1)} ms a frame`;
+  $('frame-ms').textContent = `${state.frameMs.toFixed(1)} ms of script a frame`;
   drawTimeline();
   requestAnimationFrame(tick);
 }
@@ -403,17 +479,15 @@ async function load() {
     const rig = new Rig(`${data.rigs[0].label} vs ${data.rigs[1].label}`, await parse(data.rigs[0]));
     await rig.ready;
     const colours = new THREE.BufferAttribute(new Float32Array(rig.count * 3).fill(0.5), 3);
-    for (const m of rig.meshes) {
-      m.geometry = m.geometry.clone();  // (the attributes stay shared; the colours are its own)
-      m.geometry.setAttribute('color', colours);
-      const recolour = (material) => {
-        const c = material.clone();
-        c.vertexColors = true;
-        c.color.set(0xffffff);
-        return c;
-      };
-      m.material = Array.isArray(m.material) ? m.material.map(recolour) : recolour(m.material);
-    }
+    const m = rig.shown;
+    m.geometry.setAttribute('color', colours);
+    const recolour = (material) => {
+      const c = material.clone();
+      c.vertexColors = true;
+      c.color.set(0xffffff);
+      return c;
+    };
+    m.material = Array.isArray(m.material) ? m.material.map(recolour) : recolour(m.material);
     diffRig = { rig, colours };
     $('difference').disabled = false;
   }
@@ -469,6 +543,20 @@ window.fae = {
   vertex: (rig, i) => {
     state.rigs[rig].update();
     return state.rigs[rig].vertex(i).toArray();
+  },
+  // The largest distance between the page's CPU skinning and three.js's own
+  // (SkinnedMesh.applyBoneTransform) of the same morphed positions, over every vertex.
+  skinningError: (rig) => {
+    const r = state.rigs[rig];
+    r.update();
+    if (!r.skin) return 0;
+    const v = new THREE.Vector3(), mine = new THREE.Vector3();
+    let most = 0;
+    for (let i = 0; i < r.count; ++i) {
+      r.skinned.applyBoneTransform(i, v.fromArray(r.morphed, 3 * i));
+      most = Math.max(most, v.distanceTo(r.vertex(i, mine)));
+    }
+    return most;
   },
   setDifference: (on) => {
     const box = $('difference');
