@@ -28,16 +28,35 @@ double bound(const Ellipsoid& e, const Vec3& p) { return (p - e.centre).norm() -
 // or bulges at the joints of the polyline.
 double sd(const Tube& t, const Vec3& p) {
   double best = 1e30, radius = 0;
-  for (std::size_t i = 0; i + 1 < t.points.size(); ++i) {
-    const Vec3& a = t.points[i];
-    const Vec3 ab = t.points[i + 1] - a;
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double d2 = (p - (a + u * ab)).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      radius = t.radius[i] + u * (t.radius[i + 1] - t.radius[i]);
+  const std::size_t segments = t.points.size() - 1, runs = t.run_centre.size();
+  auto visit = [&](std::size_t run) {
+    const std::size_t end = std::min(segments, (run + 1) * Tube::kRun);
+    for (std::size_t i = run * Tube::kRun; i < end; ++i) {
+      const Vec3& a = t.points[i];
+      const Vec3 ab = t.points[i + 1] - a;
+      const double len2 = ab.squaredNorm();
+      const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d2 = (p - (a + u * ab)).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        radius = t.radius[i] + u * (t.radius[i + 1] - t.radius[i]);
+      }
     }
+  };
+  // The nearest run first, then the others that could hold a nearer point.
+  auto gap = [&](std::size_t run) { return (p - t.run_centre[run]).norm() - t.run_radius[run]; };
+  std::size_t nearest = 0;
+  double nearest_gap = gap(0);
+  for (std::size_t run = 1; run < runs; ++run) {
+    const double g = gap(run);
+    if (g < nearest_gap) nearest_gap = g, nearest = run;
+  }
+  visit(nearest);
+  for (std::size_t run = 0; run < runs; ++run) {
+    if (run == nearest) continue;
+    const double g = gap(run);
+    if (g > 0 && g * g > best) continue;
+    visit(run);
   }
   return std::sqrt(best) - radius;
 }
@@ -72,6 +91,20 @@ Tube make_tube(const std::vector<Vec3>& ctrl, const std::vector<double>& radius,
   }
   t.lo.array() -= rmax;
   t.hi.array() += rmax;
+  const std::size_t segments = t.points.size() - 1;
+  for (std::size_t first = 0; first < segments; first += Tube::kRun) {
+    const std::size_t last = std::min(segments, first + Tube::kRun);  // the run's last point
+    Vec3 lo = t.points[first], hi = lo;
+    for (std::size_t i = first; i <= last; ++i) {
+      lo = lo.cwiseMin(t.points[i]);
+      hi = hi.cwiseMax(t.points[i]);
+    }
+    const Vec3 centre = 0.5 * (lo + hi);
+    double r = 0;
+    for (std::size_t i = first; i <= last; ++i) r = std::max(r, (t.points[i] - centre).norm());
+    t.run_centre.push_back(centre);
+    t.run_radius.push_back(r);
+  }
   return t;
 }
 

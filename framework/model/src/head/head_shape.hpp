@@ -20,6 +20,11 @@ struct Tube {
   std::vector<Vec3> points;
   std::vector<double> radius;  // one per point
   Vec3 lo, hi;                 // bounding box grown by the largest radius
+  // The centre curve's segments in runs of kRun, each with a sphere holding its points: a run
+  // farther than the nearest point found so far is skipped (the distance stays exact).
+  static constexpr std::size_t kRun = 8;
+  std::vector<Vec3> run_centre;
+  std::vector<double> run_radius;
 };
 
 // Where things are, derived from the shape parameters.

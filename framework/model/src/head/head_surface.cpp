@@ -45,15 +45,24 @@ double HeadSurface::cast(const Ray& r) const {
     d = field_(r.origin + t * r.direction);
   }
   if (d >= 0) return -1;
-  double in = t, out = prev;  // field(in) < 0 <= field(out)
-  for (int it = 0; it < 40; ++it) {
-    const double mid = 0.5 * (in + out);
-    if (field_(r.origin + mid * r.direction) < 0)
-      in = mid;
-    else
-      out = mid;
+  // The crossing between in (field < 0) and out (field >= 0) by regula falsi with the Illinois
+  // modification (the bracket kept, superlinear): a few evaluations to 1e-9 units, where
+  // halving took 40.
+  double a = t, fa = d, b = prev, fb = field_(r.origin + prev * r.direction);
+  for (int it = 0; it < 60 && std::abs(b - a) > 1e-9; ++it) {
+    const double c = fb - fa != 0 ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
+    const double fc = field_(r.origin + c * r.direction);
+    if (fc == 0) return c;
+    if ((fc < 0) != (fb < 0)) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;
+    }
+    b = c;
+    fb = fc;
   }
-  return 0.5 * (in + out);
+  return 0.5 * (a + b);
 }
 
 Vec3 HeadSurface::point(double theta, double s) const {
