@@ -132,8 +132,31 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   return out;
 }
 
+RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep) {
+  RayPlan plan;
+  for (const Rule* r : rules)
+    for (std::int32_t v : r->vertices)
+      if (!keep || std::binary_search(keep->begin(), keep->end(), v)) plan.vertices.push_back(v);
+  std::sort(plan.vertices.begin(), plan.vertices.end());
+  plan.vertices.erase(std::unique(plan.vertices.begin(), plan.vertices.end()), plan.vertices.end());
+  plan.places.resize(rules.size());
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const Rule& r = *rules[i];
+    for (std::size_t q = 0; q < r.vertices.size(); ++q) {
+      const auto it = std::lower_bound(plan.vertices.begin(), plan.vertices.end(), r.vertices[q]);
+      if (it != plan.vertices.end() && *it == r.vertices[q])
+        plan.places[i].emplace_back(q, static_cast<std::size_t>(it - plan.vertices.begin()));
+    }
+  }
+  return plan;
+}
+
 Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates,
                const std::vector<std::int32_t>* keep) {
+  return along_ray(rules, rates, plan_ray(rules, keep));
+}
+
+Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates, const RayPlan& plan) {
   Rule out;
   out.kind = RuleKind::displacement;
   out.stage = RuleStage::local;
@@ -146,29 +169,25 @@ Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates
   std::sort(t.begin(), t.end());
   t.erase(std::unique(t.begin(), t.end()), t.end());
   out.borders.assign(t.begin(), t.end());
-  for (const Rule* r : rules)
-    for (std::int32_t v : r->vertices)
-      if (!keep || std::binary_search(keep->begin(), keep->end(), v)) out.vertices.push_back(v);
-  std::sort(out.vertices.begin(), out.vertices.end());
-  out.vertices.erase(std::unique(out.vertices.begin(), out.vertices.end()), out.vertices.end());
+  out.vertices = plan.vertices;
   const std::size_t K = t.size() - 1;
   out.table.assign(out.vertices.size() * K * 3, 0.0f);
+  std::vector<int> interval_of(K);
   for (std::size_t i = 0; i < rules.size(); ++i) {
     const Rule& r = *rules[i];
+    // The rule's interval at each of the ray's (the ray's borders include the rule's).
     for (std::size_t k = 0; k < K; ++k) {
       const double value = rates[i] * 0.5 * (t[k] + t[k + 1]);
-      const int j = std::clamp(
+      interval_of[k] = std::clamp(
           static_cast<int>(std::upper_bound(r.borders.begin(), r.borders.end(), value) - r.borders.begin()) -
               1,
           0, r.intervals() - 1);
-      for (std::size_t q = 0; q < r.vertices.size(); ++q) {
-        const auto it = std::lower_bound(out.vertices.begin(), out.vertices.end(), r.vertices[q]);
-        if (it == out.vertices.end() || *it != r.vertices[q]) continue;
-        const auto at = static_cast<std::size_t>(it - out.vertices.begin());
+    }
+    for (const auto& [q, at] : plan.places[i]) {
+      float* row = &out.table[at * K * 3];
+      for (std::size_t k = 0; k < K; ++k)
         for (int c = 0; c < 3; ++c)
-          out.table[(at * K + k) * 3 + static_cast<std::size_t>(c)] +=
-              static_cast<float>(rates[i] * r.entry(q, j, c));
-      }
+          row[k * 3 + static_cast<std::size_t>(c)] += static_cast<float>(rates[i] * r.entry(q, interval_of[k], c));
     }
   }
   out.low = 0;
@@ -210,6 +229,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
   const SoundMesh sound(mesh);
   std::vector<int> common, scratch;
   std::vector<std::int32_t> keep;
+  RayPlan plan;
+  std::array<const Rule*, 3> rs{};
   auto gather = [&](std::span<const int> faps) {
     common = faces[static_cast<std::size_t>(faps[0])];
     for (std::size_t i = 1; i < faps.size(); ++i) {
@@ -223,13 +244,13 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
     std::sort(keep.begin(), keep.end());
     keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    for (std::size_t i = 0; i < faps.size(); ++i) rs[i] = of[static_cast<std::size_t>(faps[i])];
+    plan = plan_ray(std::span<const Rule* const>(rs.data(), faps.size()), &keep);
     return !common.empty();
   };
   // How far out along the ray t * ends (t in [0, 1]) the FAPs' rules together keep those faces.
   auto reach = [&](std::span<const int> faps, std::span<const double> ends) {
-    std::array<const Rule*, 3> rs{};
-    for (std::size_t i = 0; i < faps.size(); ++i) rs[i] = of[static_cast<std::size_t>(faps[i])];
-    const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, &keep);
+    const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, plan);
     FoldOptions options;
     // A pair's ray is a short path, and there are many: 4 samples of the neighbour test. A
     // triple's rays, seven an octant, are read by the area alone.

@@ -78,4 +78,13 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral);
 Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates,
                const std::vector<std::int32_t>* keep = nullptr);
 
+// What along_ray reads of the rules that is the same for every ray of theirs: the vertices the
+// ray's rule moves (sorted) and, per rule, (its index of a vertex, the ray's index of it).
+struct RayPlan {
+  std::vector<std::int32_t> vertices;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> places;
+};
+RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep = nullptr);
+Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates, const RayPlan& plan);
+
 }  // namespace fae
