@@ -8,19 +8,11 @@
 
 #include "fae/rig/rig.hpp"
 #include "fae/sinks/gltf_builder.hpp"
+#include "fae/sinks/human_bytes.hpp"
 
 namespace fae {
-namespace {
 
 using gltf::Json;
-
-std::string human_bytes(std::uintmax_t b) {
-  if (b >= 1000 * 1000) return fmt::format("{:.1f} MB", double(b) / 1e6);
-  if (b >= 1000) return fmt::format("{:.0f} KB", double(b) / 1e3);
-  return fmt::format("{} B", b);
-}
-
-}  // namespace
 
 Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFileOptions& options,
                                 const RigAnimation* animation) {

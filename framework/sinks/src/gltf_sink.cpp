@@ -18,6 +18,7 @@
 
 #include "fae/sinks/frame_sink.hpp"
 #include "fae/sinks/gltf_builder.hpp"
+#include "fae/sinks/human_bytes.hpp"
 #include "sink_common.hpp"
 
 namespace fae {
@@ -302,7 +303,7 @@ class GltfSink final : public FrameSink {
     report_.push_back(fmt::format("{}: glTF 2.0{}, {} vertices{}, {} primitives, {}, {}",
                                   options_.file.string(),
                                   glb_ ? " binary" : fmt::format(" with {}", bin_name_), nv_, copies,
-                                  primitives_.size(), what, detail::human_bytes(bytes)));
+                                  primitives_.size(), what, human_bytes(bytes)));
     std::vector<FrameRecord>().swap(records_);
     return {};
   }

@@ -7,6 +7,7 @@
 
 #include "fae/mesh/mesh_io.hpp"
 #include "fae/sinks/frame_sink.hpp"
+#include "fae/sinks/human_bytes.hpp"
 #include "sink_common.hpp"
 
 namespace fae {
@@ -81,7 +82,7 @@ class ObjSequenceSink final : public FrameSink {
     const std::string files = (options_.directory / (options_.prefix + "*.obj")).string();
     if (written_ == 0) return {fmt::format("{}: no frames, no OBJ file", files)};
     return {fmt::format("{}: {} OBJ files, {} .. {}, {}", files, written_, first_, last_,
-                        detail::human_bytes(bytes_))};
+                        human_bytes(bytes_))};
   }
 
  private:

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fae/sinks/frame_sink.hpp"
+#include "fae/sinks/human_bytes.hpp"
 #include "sink_common.hpp"
 #include "video_encoder.hpp"
 
@@ -225,7 +226,7 @@ class PictureSink final : public FrameSink {
             "{}: H.264 mp4, {} frames at {} frames/s, {}x{}, {}", (o.directory / "animation.mp4").string(),
             video_frames_, fps_, frame_options_.width + frame_options_.width % 2,
             frame_options_.height + frame_options_.height % 2,
-            detail::human_bytes(detail::file_size_or_zero(o.directory / "animation.mp4"))));
+            human_bytes(detail::file_size_or_zero(o.directory / "animation.mp4"))));
     }
     if (o.frames)
       report_.push_back(frames_written_ == 0

@@ -100,12 +100,6 @@ Expected<void> make_directory(const std::filesystem::path& dir, const std::strin
   return {};
 }
 
-std::string human_bytes(std::uintmax_t bytes) {
-  if (bytes >= 1000 * 1000) return fmt::format("{:.1f} MB", double(bytes) / 1e6);
-  if (bytes >= 1000) return fmt::format("{:.0f} KB", double(bytes) / 1e3);
-  return fmt::format("{} B", bytes);
-}
-
 std::uintmax_t file_size_or_zero(const std::filesystem::path& file) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
@@ -179,3 +173,13 @@ Expected<void> copy_file_range_to(const std::filesystem::path& from, std::uint64
 }
 
 }  // namespace fae::detail
+
+namespace fae {
+
+std::string human_bytes(std::uintmax_t bytes) {
+  if (bytes >= 1000 * 1000) return fmt::format("{:.1f} MB", double(bytes) / 1e6);
+  if (bytes >= 1000) return fmt::format("{:.0f} KB", double(bytes) / 1e3);
+  return fmt::format("{} B", bytes);
+}
+
+}  // namespace fae

@@ -63,9 +63,6 @@ std::string frame_file_name(std::string_view prefix, std::int64_t index, int dig
 // Creates dir and its parents when missing; an io error names it and the system's reason.
 Expected<void> make_directory(const std::filesystem::path& dir, const std::string& context);
 
-// "3.1 MB", "812 KB", "96 B".
-std::string human_bytes(std::uintmax_t bytes);
-
 // Appends bytes [offset, offset + length) of the file `from` to `to`; an io error names `from`.
 Expected<void> copy_file_range_to(const std::filesystem::path& from, std::uint64_t offset,
                                   std::uint64_t length, OutputFile& to);
