@@ -81,8 +81,8 @@ class ObjSequenceSink final : public FrameSink {
   std::vector<std::string> report() const override {
     const std::string files = (options_.directory / (options_.prefix + "*.obj")).string();
     if (written_ == 0) return {fmt::format("{}: no frames, no OBJ file", files)};
-    return {fmt::format("{}: {} OBJ files, {} .. {}, {}", files, written_, first_, last_,
-                        human_bytes(bytes_))};
+    return {
+        fmt::format("{}: {} OBJ files, {} .. {}, {}", files, written_, first_, last_, human_bytes(bytes_))};
   }
 
  private:

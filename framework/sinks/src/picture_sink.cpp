@@ -222,11 +222,11 @@ class PictureSink final : public FrameSink {
       if (!ok)
         video_error = fail(ok.error());
       else
-        report_.push_back(fmt::format(
-            "{}: H.264 mp4, {} frames at {} frames/s, {}x{}, {}", (o.directory / "animation.mp4").string(),
-            video_frames_, fps_, frame_options_.width + frame_options_.width % 2,
-            frame_options_.height + frame_options_.height % 2,
-            human_bytes(detail::file_size_or_zero(o.directory / "animation.mp4"))));
+        report_.push_back(fmt::format("{}: H.264 mp4, {} frames at {} frames/s, {}x{}, {}",
+                                      (o.directory / "animation.mp4").string(), video_frames_, fps_,
+                                      frame_options_.width + frame_options_.width % 2,
+                                      frame_options_.height + frame_options_.height % 2,
+                                      human_bytes(detail::file_size_or_zero(o.directory / "animation.mp4"))));
     }
     if (o.frames)
       report_.push_back(frames_written_ == 0
