@@ -33,8 +33,12 @@ void JointLimits::apply(const Joint& j, double& a, double& b) noexcept {
   const double ra = va < 0 ? -j.a_low : j.a_high, rb = vb < 0 ? -j.b_low : j.b_high;
   if (va == 0 || vb == 0 || !(ra > 0) || !(rb > 0)) return;
   const double na = std::abs(va) / ra, nb = std::abs(vb) / rb;
-  const double theta = std::atan2(nb, na);  // (0, pi/2)
   const int quadrant = (va > 0 ? 2 : 0) + (vb > 0 ? 1 : 0);
+  // The pair is drawn back where max(na, nb) exceeds the reach at its angle (below: q / edge is
+  // max(na, nb)), which is nowhere less than the quadrant's least stored reach: inside it, done.
+  const float* stored = &j.reach[static_cast<std::size_t>(quadrant * kAngles)];
+  if (std::max(na, nb) <= std::min(1.0f, *std::min_element(stored, stored + kAngles))) return;
+  const double theta = std::atan2(nb, na);  // (0, pi/2)
   // The reach at theta, linear between the stored directions (1 on the axes).
   const double s = theta / kStep;
   const int k = std::min(static_cast<int>(s), kAngles);
@@ -187,7 +191,8 @@ Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates
       float* row = &out.table[at * K * 3];
       for (std::size_t k = 0; k < K; ++k)
         for (int c = 0; c < 3; ++c)
-          row[k * 3 + static_cast<std::size_t>(c)] += static_cast<float>(rates[i] * r.entry(q, interval_of[k], c));
+          row[k * 3 + static_cast<std::size_t>(c)] +=
+              static_cast<float>(rates[i] * r.entry(q, interval_of[k], c));
     }
   }
   out.low = 0;
