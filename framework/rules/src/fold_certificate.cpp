@@ -207,7 +207,10 @@ CertifiedRange FoldCertifier::certify_displacement(const Rule& rule, const std::
         const Eigen::Vector3d E1 = P[1] - P[0], E2 = P[2] - P[0], G1 = G[1] - G[0], G2 = G[2] - G[0];
         const double alpha = n0.dot(E1.cross(E2)), beta = n0.dot(E1.cross(G2) + G1.cross(E2)),
                      gamma = n0.dot(G1.cross(G2));
-        const double t = first_crossing(alpha, beta, gamma, threshold, length);
+        // A(t) = alpha + beta t + gamma t^2 >= alpha + min(0, beta) L + min(0, gamma) L^2 on [0, L]:
+        // above the threshold there, the span holds (most spans of most faces).
+        const double least = alpha + std::min(0.0, beta) * length + std::min(0.0, gamma) * length * length;
+        const double t = least > threshold ? -1.0 : first_crossing(alpha, beta, gamma, threshold, length);
         if (t >= 0) {
           const double at = s.from + side * t;
           if (std::abs(at) < std::abs(end)) end = at, limiting = f;
