@@ -114,10 +114,16 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
+  const int rule_zero =
+      static_cast<int>(std::find(rule.borders.begin(), rule.borders.end(), 0.0f) - rule.borders.begin());
   for (std::size_t j = 0; j < out.borders.size(); ++j) {
     interval_coverage(rule, out.borders[j], coverage);
+    // A border's value covers the intervals between it and 0 only: the others add nothing.
+    const int at = static_cast<int>(std::find(rule.borders.begin(), rule.borders.end(), out.borders[j]) -
+                                    rule.borders.begin());
+    const int first = std::min(at, rule_zero), last = std::min(std::max(at, rule_zero), rule.intervals());
     for (std::size_t i = 0; i < rule.vertices.size(); ++i)
-      for (int k = 0; k < rule.intervals(); ++k)
+      for (int k = first; k < last; ++k)
         angle[j][i] += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
   }
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
