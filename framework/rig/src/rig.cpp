@@ -98,16 +98,20 @@ Path sample(const Rule& r, const Mesh& neutral) {
   std::vector<double> coverage(static_cast<std::size_t>(K));
   for (std::size_t j = 0; j < p.xs.size(); ++j) {
     interval_coverage(r, p.xs[j], coverage);
+    // The intervals between the value and 0 (the others cover nothing).
+    int first = 0, last = K;
+    while (first < K && coverage[std::size_t(first)] == 0) ++first;
+    while (last > first && coverage[std::size_t(last - 1)] == 0) --last;
     for (std::size_t i = 0; i < p.n; ++i) {
       Eigen::Vector3d d = Eigen::Vector3d::Zero();
       if (r.kind == RuleKind::displacement) {
-        for (int k = 0; k < K; ++k)
+        for (int k = first; k < last; ++k)
           if (coverage[std::size_t(k)] != 0)
             d += coverage[std::size_t(k)] *
                  Eigen::Vector3d(r.entry(i, k, 0), r.entry(i, k, 1), r.entry(i, k, 2));
       } else {
         double angle = 0;
-        for (int k = 0; k < K; ++k) angle += coverage[std::size_t(k)] * r.entry(i, k, 0);
+        for (int k = first; k < last; ++k) angle += coverage[std::size_t(k)] * r.entry(i, k, 0);
         const Eigen::Vector3d arm = neutral.V.row(r.vertices[i]).transpose() - r.pivot.cast<double>();
         d = Eigen::AngleAxisd(angle, r.axis.cast<double>().normalized()) * arm - arm;
       }
