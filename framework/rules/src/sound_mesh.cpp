@@ -83,14 +83,31 @@ SoundMesh::SoundMesh(const Mesh& neutral) : mesh_(neutral) {
 }
 
 int SoundMesh::folds(const MatrixX3d& P, const std::vector<int>& faces) const {
+  // Each face's normal once per call (a face is read as itself and as its neighbours' neighbour).
+  if (normal_.empty()) {
+    normal_.resize(static_cast<std::size_t>(mesh_.F.rows()));
+    normal_call_.assign(normal_.size(), 0);
+  }
+  if (++call_ == 0) {  // the counter wrapped: forget every stamp
+    std::fill(normal_call_.begin(), normal_call_.end(), 0);
+    call_ = 1;
+  }
+  auto normal = [&](int f) -> const Eigen::Vector3d& {
+    const std::size_t i = static_cast<std::size_t>(f);
+    if (normal_call_[i] != call_) {
+      normal_[i] = face_normal(P, mesh_, f);
+      normal_call_[i] = call_;
+    }
+    return normal_[i];
+  };
   int n = 0;
   for (int f : faces) {
     if (neutral_fold_[static_cast<std::size_t>(f)]) continue;
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
     for (int q = face_offsets_[static_cast<std::size_t>(f)];
          q < face_offsets_[static_cast<std::size_t>(f) + 1]; ++q)
-      m += face_normal(P, mesh_, face_neighbours_[static_cast<std::size_t>(q)]);
-    if (face_normal(P, mesh_, f).dot(m) < 0) ++n;
+      m += normal(face_neighbours_[static_cast<std::size_t>(q)]);
+    if (normal(f).dot(m) < 0) ++n;
   }
   return n;
 }

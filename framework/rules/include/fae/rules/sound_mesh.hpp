@@ -5,7 +5,9 @@
 // opposing its neighbours' sum at neutral, is left to the second test; a rigid turn does not
 // count), or when it has turned more than 90 degrees from its own neutral normal; an edge strains
 // by |length / neutral length - 1| (docs/conformance.md).
+#include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "fae/mesh/mesh.hpp"
@@ -36,6 +38,11 @@ class SoundMesh {
   std::vector<char> neutral_fold_;
   std::vector<std::array<int, 2>> edges_;
   std::vector<double> edge_length_;
+  // folds()' scratch: face normals in the positions of the call stamped in normal_call_ (one
+  // SoundMesh per thread).
+  mutable std::vector<Eigen::Vector3d> normal_;
+  mutable std::vector<std::uint32_t> normal_call_;
+  mutable std::uint32_t call_ = 0;
 };
 
 }  // namespace fae
