@@ -33,8 +33,8 @@ double sd(const Tube& t, const Vec3& p) {
     const std::size_t end = std::min(segments, (run + 1) * Tube::kRun);
     for (std::size_t i = run * Tube::kRun; i < end; ++i) {
       const Vec3& a = t.points[i];
-      const Vec3 ab = t.points[i + 1] - a;
-      const double len2 = ab.squaredNorm();
+      const Vec3& ab = t.along[i];
+      const double len2 = t.length2[i];
       const double u = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
       const double d2 = (p - (a + u * ab)).squaredNorm();
       if (d2 < best) {
@@ -92,6 +92,10 @@ Tube make_tube(const std::vector<Vec3>& ctrl, const std::vector<double>& radius,
   t.lo.array() -= rmax;
   t.hi.array() += rmax;
   const std::size_t segments = t.points.size() - 1;
+  for (std::size_t i = 0; i < segments; ++i) {
+    t.along.push_back(t.points[i + 1] - t.points[i]);
+    t.length2.push_back(t.along.back().squaredNorm());
+  }
   for (std::size_t first = 0; first < segments; first += Tube::kRun) {
     const std::size_t last = std::min(segments, first + Tube::kRun);  // the run's last point
     Vec3 lo = t.points[first], hi = lo;

@@ -25,6 +25,8 @@ struct Tube {
   static constexpr std::size_t kRun = 8;
   std::vector<Vec3> run_centre;
   std::vector<double> run_radius;
+  std::vector<Vec3> along;      // per segment: points[i + 1] - points[i]
+  std::vector<double> length2;  // and its squared length
 };
 
 // Where things are, derived from the shape parameters.
