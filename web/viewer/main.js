@@ -168,10 +168,6 @@ class Rig {
     }
   }
 
-  update() {
-    this.morph();
-  }
-
   // The positions for the mesh's current morph weights and joints (skipped when neither has
   // changed), and their normals.
   morph() {
@@ -232,7 +228,7 @@ class Rig {
     }
   }
 
-  // Vertex i as drawn (morph targets, then skinning), in the mesh's frame; call update() first
+  // Vertex i as drawn (morph targets, then skinning), in the mesh's frame; call morph() first
   // after a change of pose.
   vertex(i, out = new THREE.Vector3()) {
     return out.fromArray(this.shown.geometry.attributes.position.array, 3 * i);
@@ -321,8 +317,8 @@ function updateDifference() {
   const [a, b] = state.rigs;
   const n = a.count, pa = new THREE.Vector3(), pb = new THREE.Vector3();
   const d = new Float32Array(n);
-  a.update();
-  b.update();
+  a.morph();
+  b.morph();
   let most = 0;
   for (let i = 0; i < n; ++i) {
     d[i] = a.vertex(i, pa).distanceTo(b.vertex(i, pb));
@@ -541,14 +537,14 @@ window.fae = {
   setTime,
   frameTime: (f) => stream.times[f],
   vertex: (rig, i) => {
-    state.rigs[rig].update();
+    state.rigs[rig].morph();
     return state.rigs[rig].vertex(i).toArray();
   },
   // The largest distance between the page's CPU skinning and three.js's own
   // (SkinnedMesh.applyBoneTransform) of the same morphed positions, over every vertex.
   skinningError: (rig) => {
     const r = state.rigs[rig];
-    r.update();
+    r.morph();
     if (!r.skin) return 0;
     const v = new THREE.Vector3(), mine = new THREE.Vector3();
     let most = 0;

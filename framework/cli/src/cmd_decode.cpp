@@ -153,9 +153,8 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
                  o.fap.empty() || o.fap == "builtin" ? std::string("the built-in sequence") : o.fap, info.fps,
                  o.model, animator.vertex_count());
       fmt::print(
-          "rules: {} for {} FAPs, model and rules ready in {:.2f} s; animation {:.3f} ms a frame; {:.1f} s "
-          "in "
-          "all\n",
+          "rules: {} for {} FAPs, model and rules ready in {:.2f} s; animation {:.3f} ms a frame; "
+          "{:.1f} s in all\n",
           rules.rules.size(),
           std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
           std::chrono::duration<double>(t1 - t0).count(), frames ? 1000 * animate_s / double(frames) : 0.0,

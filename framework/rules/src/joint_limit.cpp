@@ -105,23 +105,23 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   const std::size_t step = std::max<std::size_t>(1, rule.borders.size() / kMaxIntervals);
   const auto zero = static_cast<std::size_t>(std::find(rule.borders.begin(), rule.borders.end(), 0.0f) -
                                              rule.borders.begin());
+  std::vector<std::size_t> picked;  // the rule's index of each border kept
   for (std::size_t j = 0; j < rule.borders.size(); ++j)
-    if (j % step == zero % step || j == 0 || j + 1 == rule.borders.size())
+    if (j % step == zero % step || j == 0 || j + 1 == rule.borders.size()) {
       out.borders.push_back(rule.borders[j]);
+      picked.push_back(j);
+    }
   const int K = out.intervals();
   out.table.assign(rule.vertices.size() * static_cast<std::size_t>(K) * 3, 0.0f);
   // Each vertex's angle at each border, and the chord between its places at an interval's ends.
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
-  const int rule_zero =
-      static_cast<int>(std::find(rule.borders.begin(), rule.borders.end(), 0.0f) - rule.borders.begin());
   for (std::size_t j = 0; j < out.borders.size(); ++j) {
     interval_coverage(rule, out.borders[j], coverage);
     // A border's value covers the intervals between it and 0 only: the others add nothing.
-    const int at = static_cast<int>(std::find(rule.borders.begin(), rule.borders.end(), out.borders[j]) -
-                                    rule.borders.begin());
-    const int first = std::min(at, rule_zero), last = std::min(std::max(at, rule_zero), rule.intervals());
+    const int at = static_cast<int>(picked[j]), zero_at = static_cast<int>(zero);
+    const int first = std::min(at, zero_at), last = std::min(std::max(at, zero_at), rule.intervals());
     for (std::size_t i = 0; i < rule.vertices.size(); ++i)
       for (int k = first; k < last; ++k)
         angle[j][i] += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
@@ -264,7 +264,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, plan);
     FoldOptions options;
     // A pair's ray is a short path, and there are many: 4 samples of the neighbour test. A
-    // triple's rays, seven an octant, are read by the area alone.
+    // triple's rays, four an octant, are read by the area alone.
     options.neighbour_samples = faps.size() == 2 ? 4 : 0;
     return static_cast<float>(std::clamp(certifier.certify(ray, common, 0, 1, options).high, 0.0, 1.0));
   };

@@ -28,8 +28,8 @@ struct JointLimits {
     std::array<float, 4 * kAngles> reach{};
   };
   // Three FAPs whose domains move a face in common (a brow's two raises and its squeeze), each
-  // octant of their ranges' cube certified along kDirections rays: its diagonal and the six
-  // whose components are 1 or 1/2 of the way to the cube's faces (kTripleDirections).
+  // octant of their ranges' cube certified along kDirections rays: its diagonal and the three
+  // with one component half way to the cube's faces (kTripleDirections).
   static constexpr int kDirections = 4;
   struct Triple {
     std::array<int, 3> fap{};

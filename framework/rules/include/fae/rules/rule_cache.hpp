@@ -17,7 +17,7 @@ namespace fae {
 
 // Every FAE cache file starts with this and its format number.
 inline constexpr std::string_view kRuleCacheMagic = "FAERULES";
-inline constexpr std::uint32_t kRuleCacheFormat = 2;  // 2: triples along seven directions an octant
+inline constexpr std::uint32_t kRuleCacheFormat = 2;  // 2: triples along four directions an octant
 // Files a cache folder keeps: the ones used last.
 inline constexpr std::size_t kRuleCacheFiles = 16;
 
