@@ -3,6 +3,7 @@
 fae_add_stage(rig DEPENDS core mesh stream model rules animation render sinks
   SOURCES
     src/rig.cpp
+    src/rig_contact.cpp
     src/rig_gltf.cpp)
 
 if(FAE_BUILD_TESTS)

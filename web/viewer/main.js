@@ -151,10 +151,11 @@ class Rig {
   }
 
   // A pose from FAP values (sliders): morph weights by the targets' intervals, joints by their
-  // turns (values as given: the joint limits and lid contact the animation has are not applied).
+  // turns (values as given: the joint limits, lid and lip contact the animation has are not
+  // applied; the stream's own lip contact targets get weight 0).
   pose(values) {
     if (this.action) this.action.enabled = false;
-    const w = this.targets.map((t) => targetWeight(t, values[t.fap] || 0));
+    const w = this.targets.map((t) => (t.stream ? 0 : targetWeight(t, values[t.fap] || 0)));
     for (const m of this.meshes) for (let i = 0; i < w.length; ++i) m.morphTargetInfluences[i] = w[i];
     for (const j of this.joints) {
       const q = new THREE.Quaternion();

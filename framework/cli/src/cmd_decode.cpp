@@ -143,6 +143,7 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       RigFileOptions r;
       r.file = gltf_file;
       r.name = stream_on_rig.name;
+      stream_on_rig.stream_targets = lip_contact_targets(*rig, model.mesh, rules, stream_on_rig.values);
       written.push_back(take(write_rig(*rig, model.mesh, r, &stream_on_rig), diag, host));
     }
     decoder.report(diag);
@@ -160,8 +161,6 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
           std::chrono::duration<double>(t1 - t0).count(), frames ? 1000 * animate_s / double(frames) : 0.0,
           total);
       for (const std::string& line : written) fmt::print("wrote {}\n", line);
-      if (rigged)
-        for (const std::string& note : rig->notes) fmt::print("  rig: {}\n", note);
     }
     return kOk;
   } catch (const Fail& f) {

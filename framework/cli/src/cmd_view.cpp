@@ -135,6 +135,7 @@ int run_view(const HostOptions& host, const ViewOptions& o) {
       RigFileOptions file;
       file.file = out / fmt::format("rig_{}.glb", w.empty() ? std::string("default") : w);
       file.name = label;
+      animation.stream_targets = lip_contact_targets(rig, model.mesh, rules, animation.values);
       const std::string report = take(write_rig(rig, model.mesh, file, &animation));
       if (!host.quiet) fmt::print("wrote {}\n", report);
       data["rigs"].push_back({{"label", label},

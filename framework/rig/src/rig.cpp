@@ -225,9 +225,11 @@ Expected<Rig> make_rig(const Mesh& neutral, const RuleSet& rules, const RigOptio
   rig.fapu = rules.fapu;
   rig.joint_limits = rules.joints;
   rig.lid_contact = rules.lid_contact;
-  rig.lip_contact_left_out = !rules.lip_contact.knots.empty();
-  if (rig.lip_contact_left_out)
-    rig.notes.push_back("lip contact (the lips meeting, not crossing) is not in the rig: lips may cross");
+  if (!rules.lip_contact.empty())
+    rig.notes.push_back(
+        "lip contact (the lips meeting, not crossing) is a correction per frame: a stream written on the "
+        "rig (fae decode, fae view) carries it as targets of its own; an engine posing the rig from FAP "
+        "values alone has none, and there the lips may cross");
 
   // Turns of the rigid parts and the head become joints; the rest, targets.
   std::vector<Group> groups;

@@ -70,9 +70,21 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
       }
     }
 
-    // The morph targets: sparse over the glTF vertices that show a moved mesh vertex.
+    // The morph targets, the rig's then the stream's: sparse over the glTF vertices that show a
+    // moved mesh vertex.
+    const RigStreamTargets* own =
+        animation && !animation->times.empty() ? &animation->stream_targets : nullptr;
+    if (own && own->weights.size() != own->targets.size() * animation->times.size())
+      return make_error(ErrorCode::invalid_argument,
+                        fmt::format("{}: {} stream target weights for {} targets and {} frames", where,
+                                    own->weights.size(), own->targets.size(), animation->times.size()));
+    std::vector<const RigTarget*> all;
+    for (const RigTarget& t : rig.targets) all.push_back(&t);
+    if (own)
+      for (const RigTarget& t : own->targets) all.push_back(&t);
     Json targets = Json::array(), names = Json::array(), described = Json::array();
-    for (const RigTarget& t : rig.targets) {
+    for (const RigTarget* target : all) {
+      const RigTarget& t = *target;
       std::vector<std::pair<std::uint32_t, std::size_t>> at;  // glTF vertex, index in t.vertices
       for (std::size_t i = 0; i < t.vertices.size(); ++i)
         for (std::uint32_t c : mesh.copies_of(t.vertices[i])) at.emplace_back(c, i);
@@ -104,14 +116,15 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
       targets.push_back({{"POSITION", a}});
       names.push_back(t.name);
       Json d = {{"fap", t.fap}, {"from", t.from}, {"to", t.to}};
+      if (t.fap == 0) d = {{"stream", "lip_contact"}};  // weighted by the animation alone
       if (t.open_below) d["open_below"] = true;
       if (t.open_above) d["open_above"] = true;
       described.push_back(std::move(d));
     }
     Json m = {{"name", options.name}, {"primitives", primitives}};
-    if (!rig.targets.empty()) {
+    if (!all.empty()) {
       for (auto& p : m["primitives"]) p["targets"] = targets;
-      m["weights"] = std::vector<float>(rig.targets.size(), 0.0f);
+      m["weights"] = std::vector<float>(all.size(), 0.0f);
       m["extras"] = {{"targetNames", names}, {"fae_targets", described}};
     }
     b.doc["meshes"] = Json::array({m});
@@ -183,13 +196,15 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
     std::size_t frames = 0;
     if (animation && !animation->times.empty()) {
       frames = animation->times.size();
-      const std::size_t T = rig.targets.size(), J = rig.joints.size();
-      std::vector<float> weights(frames * T), w(T);
+      const std::size_t R = rig.targets.size(), S = own->targets.size(), T = R + S, J = rig.joints.size();
+      std::vector<float> weights(frames * T), w(R);
       std::vector<std::vector<float>> turns(J);
       std::vector<Eigen::Quaternionf> q(J);
       for (std::size_t f = 0; f < frames; ++f) {
         rig.pose(rig.adjusted(animation->values[f]), w, q);
         std::copy(w.begin(), w.end(), weights.begin() + std::ptrdiff_t(f * T));
+        std::copy_n(own->weights.begin() + std::ptrdiff_t(f * S), S,
+                    weights.begin() + std::ptrdiff_t(f * T + R));
         for (std::size_t j = 0; j < J; ++j)
           turns[j].insert(turns[j].end(), {q[j].x(), q[j].y(), q[j].z(), q[j].w()});
       }
@@ -229,9 +244,13 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
     std::size_t faps = 0;
     for (std::size_t t = 0; t < rig.targets.size(); ++t)
       faps += t == 0 || rig.targets[t].fap != rig.targets[t - 1].fap;
-    return fmt::format("{}: glTF 2.0 rig, {} vertices, {} morph targets for {} FAPs, {} joints{}, {}", where,
-                       nv, rig.targets.size(), faps, skinned ? rig.joints.size() : 0,
+    const std::size_t contact = own ? own->targets.size() : 0;
+    return fmt::format("{}: glTF 2.0 rig, {} vertices, {} morph targets for {} FAPs, {} joints{}{}, {}",
+                       where, nv, rig.targets.size(), faps, skinned ? rig.joints.size() : 0,
                        frames ? fmt::format(", an animation of {} frames", frames) : std::string(),
+                       contact ? fmt::format(" and {} lip contact targets of its own (within {:.2g} units)",
+                                             contact, own->largest_error)
+                               : std::string(),
                        human_bytes(bytes));
   } catch (const std::exception& e) {
     return make_error(ErrorCode::internal, fmt::format("{}: {}", where, e.what()));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "fae/animation/animator.hpp"
 #include "fae/core/builtin_plugins.hpp"
@@ -120,6 +121,46 @@ TEST(Rig, TargetsFollowTheirRulesWithinTheTolerance) {
   EXPECT_LT(worst, 2 * rig.tolerance + 1e-6 * h.height) << "head heights: " << worst / h.height;
 }
 
+// Lip contact on a stream: targets only where the lips meet, over the lip vertices the contact
+// moves, weights in [-1, 1], every frame's correction held within the tolerance.
+TEST(Rig, LipContactTargetsHoldTheStreamsCorrections) {
+  const Head& h = head("builtin:2000");
+  ASSERT_FALSE(h.rules.lip_contact.empty());
+  std::vector<FapValues> apart(20), pressed(40);
+  for (std::size_t f = 0; f < apart.size(); ++f) {
+    apart[f][3] = 15.0 * double(f);   // the jaw opens
+    apart[f][4] = -10.0 * double(f);  // the upper lip rises
+  }
+  EXPECT_TRUE(lip_contact_targets(h.rig, h.model.mesh, h.rules, apart).targets.empty());
+  for (std::size_t f = 0; f < pressed.size(); ++f) {
+    const double s = double(f % 10) / 9;
+    pressed[f][4] = 250 * s;                      // the upper lip down onto the lower one
+    pressed[f][5] = 200 * s * (f < 20 ? 1 : -1);  // the lower lip up onto it, then away
+    pressed[f][3] = f >= 30 ? 120.0 : 0.0;        // with the jaw open a little
+    pressed[f][12] = pressed[f][13] = -100 * s;   // the corners down
+    pressed[f][48] = 20000.0 * s;                 // the head nodding
+  }
+  const RigStreamTargets t = lip_contact_targets(h.rig, h.model.mesh, h.rules, pressed);
+  ASSERT_FALSE(t.targets.empty());
+  EXPECT_LE(t.targets.size(), pressed.size());
+  ASSERT_EQ(t.weights.size(), t.targets.size() * pressed.size());
+  EXPECT_GT(t.largest_correction, 10 * h.rig.tolerance);
+  EXPECT_LE(t.largest_error, h.rig.tolerance);
+  for (float w : t.weights) EXPECT_LE(std::abs(w), 1.0f + 1e-6f);
+  std::set<std::uint32_t> lips;
+  for (const auto& f : h.rules.lip_contact.followers) lips.insert(std::uint32_t(f.vertex));
+  for (const RigTarget& target : t.targets) {
+    EXPECT_EQ(target.fap, 0);
+    EXPECT_EQ(target.delta.size(), 3 * target.vertices.size());
+    for (std::uint32_t v : target.vertices)
+      EXPECT_TRUE(lips.count(v)) << target.name << " moves vertex " << v;
+  }
+  // Frames where no lip is pressed weigh nothing.
+  for (std::size_t f = 0; f < pressed.size(); f += 10)
+    for (std::size_t k = 0; k < t.targets.size(); ++k)
+      EXPECT_EQ(t.weights[f * t.targets.size() + k], 0.0f) << f;
+}
+
 // ---- the file, evaluated as glTF defines it ----------------------------------------------
 
 struct Evaluator {
@@ -220,14 +261,15 @@ std::vector<FapValues> decode(const std::filesystem::path& file, std::vector<flo
 // the targets' tolerance); turned by a rigid part with weight 1 (the jaw and the eyeballs: glTF
 // turns the morphed position, the animator adds local displacements after the turn); blended
 // between joints (the neck, the jaw's fall-off: w R + (1 - w) I against a turn by w times the
-// angle). The animator runs without lip contact, which the rig leaves out; what lip contact
-// itself moves is measured apart. The figures are those of docs/rig.md.
+// angle). The animator runs with lip contact, which the file carries as targets of the stream's
+// own; how far lip contact moves the lips is measured too, so that the comparison is known to
+// include it. The figures are those of docs/rig.md.
 TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
   FAE_REQUIRE_CORPUS();
   const Head& h = head("builtin:10000");
   RuleSet no_contact = h.rules;
   no_contact.lip_contact = {};
-  const Animator animator(h.model.mesh, no_contact), full(h.model.mesh, h.rules);
+  const Animator animator(h.model.mesh, h.rules), without(h.model.mesh, no_contact);
   const std::size_t nv = animator.vertex_count();
   std::vector<int> kind(nv);
   int counted[3] = {0, 0, 0};
@@ -251,24 +293,27 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
     ASSERT_GT(a.values.size(), 10u);
     RigFileOptions o;
     o.file = dir.path() / (std::string(name) + ".glb");
+    a.stream_targets = lip_contact_targets(h.rig, h.model.mesh, h.rules, a.values);
+    EXPECT_FALSE(a.stream_targets.targets.empty()) << name;
+    EXPECT_LE(a.stream_targets.largest_error, h.rig.tolerance) << name;
     auto report = write_rig(h.rig, h.model.mesh, o, &a);
     ASSERT_TRUE(report) << report.error().message;
     const Evaluator e(o.file);
     ASSERT_TRUE(e.asset.problems.empty()) << e.asset.problems.front();
     ASSERT_EQ(e.times.size(), a.values.size());
-    std::vector<float> out(3 * nv), with_contact(3 * nv);
+    std::vector<float> out(3 * nv), no_lip_contact(3 * nv);
     for (std::size_t f = 0; f < a.values.size(); ++f, ++frames) {
       animator.animate(a.values[f], out);
-      full.animate(a.values[f], with_contact);
+      without.animate(a.values[f], no_lip_contact);
       const auto p = e.frame(f);
       for (std::size_t v = 0; v < nv; ++v) {
         const Eigen::Vector3d fae(out[3 * v], out[3 * v + 1], out[3 * v + 2]);
         worst[kind[v]] = std::max(worst[kind[v]], (p[v] - fae).norm() / h.height);
-        contact = std::max(
-            contact,
-            (Eigen::Vector3d(with_contact[3 * v], with_contact[3 * v + 1], with_contact[3 * v + 2]) - fae)
-                    .norm() /
-                h.height);
+        contact = std::max(contact, (Eigen::Vector3d(no_lip_contact[3 * v], no_lip_contact[3 * v + 1],
+                                                     no_lip_contact[3 * v + 2]) -
+                                     fae)
+                                            .norm() /
+                                        h.height);
       }
     }
   }
@@ -276,6 +321,7 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
       "%zu frames, in head heights: morph targets and rigid head %.3g, rigid parts %.3g, blended %.3g; "
       "lip contact moves %.3g\n",
       frames, worst[0], worst[1], worst[2], contact);
+  EXPECT_GT(contact, 1e-3);  // lip contact moves the lips on these streams: the comparison holds it
   EXPECT_LT(worst[0], 1e-4);
   EXPECT_LT(worst[1], 1e-2);
   EXPECT_LT(worst[2], 1.2e-2);
