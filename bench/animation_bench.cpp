@@ -56,11 +56,14 @@ const RuleSet& rules(int vertices, int weighting) {
   return it->second;
 }
 
-// Every low-level FAP at 20% of its default range, the sign alternating frame to frame.
-FapValues all_faps(int frame) {
+// Every low-level FAP at `fraction` of its default range, the sign alternating frame to frame. At
+// 5% the frame is sound as the rules and joint limits leave it (the fold guard finds nothing to
+// draw back on the built-in heads up to 10 000 vertices); at 20% faces would turn over by the
+// dozen and the guard draws the frame back (BM_GuardedFrame).
+FapValues all_faps(int frame, double fraction = 0.05) {
   FapValues v{};
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
-    const double r = 0.2 * fap_info(n).default_range_fapu();
+    const double r = fraction * fap_info(n).default_range_fapu();
     v[static_cast<std::size_t>(n)] =
         fap_info(n).direction == Direction::unidirectional ? r : ((frame + n) % 2 ? r : -r);
   }
@@ -175,6 +178,23 @@ void BM_FrameVsNaive(benchmark::State& state) {
   state.SetLabel(kWeightings[weighting]);
 }
 
+// A frame the fold guard draws back (every FAP at 20% of its default range): the rules posed
+// once, then once per halving of its bisection.
+void BM_GuardedFrame(benchmark::State& state) {
+  const int vertices = static_cast<int>(state.range(0));
+  const FaceModel& m = head(vertices);
+  const Animator animator(m.mesh, rules(vertices, 0));
+  std::vector<float> out(animator.vertex_count() * 3);
+  const FapValues frames[2] = {all_faps(0, 0.2), all_faps(1, 0.2)};
+  int f = 0, drawn = 0;
+  for (auto _ : state) {
+    drawn += animator.animate(frames[f ^= 1], out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["drawn_back"] = static_cast<double>(drawn) / static_cast<double>(state.iterations());
+}
+
 void BM_GenerateRules(benchmark::State& state) {
   const int vertices = static_cast<int>(state.range(0)), weighting = static_cast<int>(state.range(1));
   const FaceModel& m = head(vertices);
@@ -200,6 +220,7 @@ BENCHMARK(BM_FrameVsNaive)
     ->Args({100000, 0})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GuardedFrame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GenerateRules)
     ->Apply(sizes)
     ->Unit(benchmark::kMillisecond)

@@ -1,5 +1,5 @@
 # animation: the per-frame animator over a model's rules.
-fae_add_stage(animation DEPENDS core mesh rules SOURCES src/animator.cpp)
+fae_add_stage(animation DEPENDS core mesh rules SOURCES src/animator.cpp src/fold_guard.cpp)
 
 if(FAE_BUILD_TESTS)
   # The animator, sound ranges and lip contact on the built-in head.

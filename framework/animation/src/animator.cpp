@@ -158,19 +158,67 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
   if (rules.lip_contact.knots.size() <= LipContact::kMaxKnots) lip_contact_ = rules.lip_contact;
   lid_contact_ = rules.lid_contact;
   joints_ = rules.joints;
+  guard_ = FoldGuard(neutral, rules.rules);
 }
 
-void Animator::animate(const FapValues& sent, std::span<float> out) const noexcept {
+bool Animator::animate(const FapValues& sent, std::span<float> out, FapValues* adjusted) const noexcept {
   FapValues values = sent;
   joints_.apply(values);
   lid_contact_.apply(values);
+  pose(values, out);
+  const bool drawn = guard(values, out);
+  if (adjusted) *adjusted = values;
+  return drawn;
+}
+
+void Animator::pose(const FapValues& values, std::span<float> out) const noexcept {
   std::copy(neutral_.begin(), neutral_.end(), out.begin());
-  float* o = out.data();
-  const float* p0 = neutral_.data();
-  for (std::size_t pass = 0; pass <= passes_.size(); ++pass) {
+  for (std::size_t pass = 0; pass < passes_.size(); ++pass) {
     if (pass == first_head_pass_) lip_contact_.apply(out, neutral_);
-    if (pass == passes_.size()) break;
-    const Compiled& c = passes_[pass];
+    apply(passes_[pass], values, out.data(), neutral_.data());
+  }
+  if (first_head_pass_ == passes_.size()) lip_contact_.apply(out, neutral_);
+}
+
+// The fold guard (fae/animation/fold_guard.hpp) on the posed frame, the head's turn included (a
+// face is compared with its neutral normal, as the suites compare it): when faces are turned over,
+// the FAPs moving them are drawn back by a common factor t, the largest (to 2^-kGuardHalvings)
+// that leaves none turned. t = 0 must leave none: when it does not, the FAPs moving what is still
+// turned join in (at last every FAP but the head's: the neutral face, turned rigidly).
+bool Animator::guard(FapValues& values, std::span<float> out) const noexcept {
+  if (guard_.empty()) return false;
+  FapMask active;
+  for (int n = 1; n <= kFapCount; ++n) active[std::size_t(n)] = values[std::size_t(n)] != 0;
+  FapMask moving;
+  if (!guard_.turned(out, active, moving)) return false;
+  FapValues trial = values;
+  auto scaled = [&](double t) {
+    for (int n = 1; n <= kFapCount; ++n)
+      trial[std::size_t(n)] = moving[std::size_t(n)] ? t * values[std::size_t(n)] : values[std::size_t(n)];
+  };
+  for (int round = 0;; ++round) {
+    scaled(0);
+    pose(trial, out);
+    FapMask more;
+    if (!guard_.turned(out, active & ~moving, more)) break;
+    moving |= round < 3 ? more : active;
+  }
+  double lo = 0, hi = 1;
+  for (int i = 0; i < kGuardHalvings; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    scaled(mid);
+    pose(trial, out);
+    FapMask turned_by;
+    (guard_.turned(out, active, turned_by) ? hi : lo) = mid;
+  }
+  scaled(lo);
+  values = trial;
+  pose(values, out);
+  return true;
+}
+
+void Animator::apply(const Compiled& c, const FapValues& values, float* o, const float* p0) noexcept {
+  {
     const std::size_t n = c.vertices.size();
     const std::int32_t* vs = c.vertices.data();
     switch (c.pass) {
@@ -288,10 +336,7 @@ void Animator::animate(const FapValues& sent, std::span<float> out) const noexce
   }
 }
 
-MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& sent) {
-  FapValues values = sent;
-  rules.joints.apply(values);
-  rules.lid_contact.apply(values);
+MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& values) {
   MatrixX3d V = neutral.V;
   MatrixX3d local = MatrixX3d::Zero(V.rows(), 3);
   for (RuleStage stage : {RuleStage::rigid_parts, RuleStage::local, RuleStage::head}) {

@@ -2,6 +2,8 @@
 // contact, the lids an eyeball thrust carries, weight families, the midline and joint limits.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <random>
 
@@ -64,8 +66,9 @@ TEST(Animator, MatchesTheReferenceOnRandomFrames) {
         values[std::size_t(n)] = std::abs(values[std::size_t(n)]);
     }
     values[std::size_t(48 + frame % 3)] = (frame % 2 ? 1 : -1) * 0.2 * fap_info(48).default_range_fapu();
-    animator.animate(values, out);
-    const MatrixX3d want = animate_reference(b.model.mesh, b.rules, values);
+    FapValues adjusted{};
+    animator.animate(values, out, &adjusted);  // the fold guard may draw these frames back
+    const MatrixX3d want = animate_reference(b.model.mesh, b.rules, adjusted);
     double worst = 0;
     for (Eigen::Index v = 0; v < want.rows(); ++v)
       worst = std::max(worst, (at(out, int(v)) - want.row(v).transpose()).norm());
@@ -362,6 +365,65 @@ TEST(JointLimits, DrawTriplesBackAlongEachOfTheirRays) {
   a = 90, b = 90, c = 90;  // octant +++: reach 1
   JointLimits::apply(t, {&a, &b, &c});
   EXPECT_EQ(a, 90);
+}
+
+// Two FAPs each of which alone moves the centre of a flat 5 x 5 grid (unit spacing) along +x by
+// one unit per FAP unit, each harmless up to 0.9 alone; together at 0.9 each the centre passes its
+// neighbour at x + 1 and faces turn over. The guard draws both back by the largest common factor
+// that leaves no face turned (1 / 1.8, to 2^-kGuardHalvings); a frame that turns nothing it leaves
+// as it is.
+TEST(FoldGuard, DrawsFapsSentTogetherBackUntilNoFaceIsTurned) {
+  Mesh grid;
+  grid.V.resize(25, 3);
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) grid.V.row(j * 5 + i) << i, j, 0;
+  grid.F.resize(32, 3);
+  int f = 0;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int a = j * 5 + i;
+      grid.F.row(f++) << a, a + 1, a + 6;
+      grid.F.row(f++) << a, a + 6, a + 5;
+    }
+  RuleSet rules;
+  rules.vertex_count = 25;
+  for (int fap : {31, 37}) {
+    Rule r;
+    r.fap = fap;
+    r.stage = RuleStage::local;
+    r.borders = {-10, 0, 10};
+    r.vertices = {12};
+    r.table = {1, 0, 0, 1, 0, 0};
+    rules.rules.push_back(r);
+  }
+  const Animator animator(grid, rules);
+  ASSERT_FALSE(animator.fold_guard().empty());
+  std::vector<float> out(75);
+  auto turned = [&] {
+    int n = 0;
+    for (Eigen::Index k = 0; k < grid.F.rows(); ++k) {
+      const Eigen::Vector3f a = Eigen::Map<const Eigen::Vector3f>(&out[3 * std::size_t(grid.F(k, 0))]),
+                            b = Eigen::Map<const Eigen::Vector3f>(&out[3 * std::size_t(grid.F(k, 1))]),
+                            c = Eigen::Map<const Eigen::Vector3f>(&out[3 * std::size_t(grid.F(k, 2))]);
+      n += (b - a).cross(c - a).z() < 0;
+    }
+    return n;
+  };
+  FapValues v{}, adjusted{};
+  v[31] = v[37] = 0.4;
+  EXPECT_FALSE(animator.animate(v, out, &adjusted));
+  EXPECT_EQ(adjusted, v);
+  EXPECT_FLOAT_EQ(out[3 * 12], 2.8f);
+  v[31] = v[37] = 0.9;
+  animator.pose(v, out);
+  EXPECT_GT(turned(), 0);  // the rules as sent
+  EXPECT_TRUE(animator.animate(v, out, &adjusted));
+  EXPECT_EQ(turned(), 0);
+  const double t = adjusted[31] / 0.9, step = std::ldexp(1.0, -Animator::kGuardHalvings);
+  EXPECT_DOUBLE_EQ(adjusted[37], adjusted[31]);  // drawn back together
+  EXPECT_LE(t, 1 / 1.8);
+  EXPECT_GT(t, 1 / 1.8 - step);
+  EXPECT_FLOAT_EQ(out[3 * 12], float(2 + 1.8 * t));
 }
 
 }  // namespace

@@ -119,7 +119,8 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
     FapFrame frame;
     FapValues values{};
     std::vector<float> positions(animator.vertex_count() * 3);
-    std::int64_t frames = 0;
+    FapValues adjusted{};
+    std::int64_t frames = 0, guarded = 0, first_guarded = -1;
     double animate_s = 0;
     for (;;) {
       if (o.max_frames > 0 && frames >= o.max_frames) break;
@@ -127,12 +128,14 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       if (!more) break;
       decoder.push(frame, values);
       const auto a = std::chrono::steady_clock::now();
-      animator.animate(values, positions);
+      if (animator.animate(values, positions, &adjusted)) {
+        if (!guarded++) first_guarded = frames;
+      }
       animate_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       check(sinks.frame(frames, frame.time_s, positions), diag, host);
-      if (rigged) {
+      if (rigged) {  // as the animator ran them, so that the rig gives the same frame
         stream_on_rig.times.push_back(static_cast<float>(frame.time_s));
-        stream_on_rig.values.push_back(values);
+        stream_on_rig.values.push_back(adjusted);
       }
       progress.update(++frames);
     }
@@ -160,6 +163,12 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
           std::count_if(rules.count.begin(), rules.count.end(), [](int c) { return c > 0; }),
           std::chrono::duration<double>(t1 - t0).count(), frames ? 1000 * animate_s / double(frames) : 0.0,
           total);
+      if (guarded)
+        fmt::print(
+            "fold guard: FAPs sent together would have turned faces over in {} of {} frames (first: frame "
+            "{}); "
+            "drawn back there (docs/movements.md, \"Fold guard\")\n",
+            guarded, frames, first_guarded);
       for (const std::string& line : written) fmt::print("wrote {}\n", line);
     }
     return kOk;

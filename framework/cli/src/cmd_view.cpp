@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "fae/animation/animator.hpp"
 #include "fae/core/working_range.hpp"
 #include "fae/model/model_source.hpp"
 #include "fae/render/render.hpp"
@@ -135,8 +136,14 @@ int run_view(const HostOptions& host, const ViewOptions& o) {
       RigFileOptions file;
       file.file = out / fmt::format("rig_{}.glb", w.empty() ? std::string("default") : w);
       file.name = label;
-      animation.stream_targets = lip_contact_targets(rig, model.mesh, rules, animation.values);
-      const std::string report = take(write_rig(rig, model.mesh, file, &animation));
+      // The stream as this weighting's animator runs it (the fold guard's drawing back in it).
+      RigAnimation on_rig = animation;
+      const Animator animator(model.mesh, rules);
+      std::vector<float> scratch(animator.vertex_count() * 3);
+      for (std::size_t f = 0; f < animation.values.size(); ++f)
+        animator.animate(animation.values[f], scratch, &on_rig.values[f]);
+      on_rig.stream_targets = lip_contact_targets(rig, model.mesh, rules, on_rig.values);
+      const std::string report = take(write_rig(rig, model.mesh, file, &on_rig));
       if (!host.quiet) fmt::print("wrote {}\n", report);
       data["rigs"].push_back({{"label", label},
                               {"file", file.file.filename().string()},

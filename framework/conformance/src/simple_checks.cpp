@@ -424,7 +424,7 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
       for (double v : values) {
         FapValues fv{};
         fv[static_cast<std::size_t>(n)] = v;
-        S.rules_alone->animate(fv, out);
+        S.rules_alone->pose(fv, out);
         const Eigen::Vector3d d = at(out, fp) - mesh.V.row(fp).transpose();
         // Outputs are float32: an error within 4 ulp of the point's coordinates is rounding.
         const double ulp = 4 * std::numeric_limits<float>::epsilon() * at(out, fp).cwiseAbs().maxCoeff();
@@ -523,7 +523,7 @@ Expected<void> Runner::rotation(const ConformanceCase& c) {
       for (double v : values_of(c, n, S.exact[static_cast<std::size_t>(n)])) {
         FapValues values{};
         values[static_cast<std::size_t>(n)] = v;
-        S.rules_alone->animate(values, out);
+        S.rules_alone->pose(values, out);
         const double want = v * kAngleUnitRad;
         for (int q : part) {
           Eigen::Vector3d a = mesh.V.row(q).transpose() - pivot, b = at(out, q) - pivot;
@@ -554,7 +554,7 @@ Expected<void> Runner::outside_domain(const ConformanceCase& c) {
       for (double v : values_of(c, n)) {
         FapValues values{};
         values[static_cast<std::size_t>(n)] = v;
-        S.rules_alone->animate(values, out);
+        S.rules_alone->pose(values, out);
         std::size_t moved = 0;
         const auto& in = S.moved[static_cast<std::size_t>(n)];
         for (std::size_t q = 0; q < in.size(); ++q)
@@ -639,7 +639,7 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
       FapFrame frame;
       FapValues values{};
       Soundness worst;
-      std::int64_t frames = 0, bad_frame = -1;
+      std::int64_t frames = 0, bad_frame = -1, guarded = 0;
       std::string failure;
       for (;;) {
         auto more = stream->reader->next(frame);
@@ -649,7 +649,7 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
         }
         if (!*more) break;
         decoder.push(frame, values);
-        S.animator->animate(values, out);
+        guarded += S.animator->animate(values, out);
         const Soundness q = soundness(S, out, values);
         if (!sound(q, c) && bad_frame < 0) {
           bad_frame = frame.number;
@@ -663,8 +663,10 @@ Expected<void> Runner::corpus(const ConformanceCase& c) {
         ++frames;
       }
       const bool pass = failure.empty();
+      const std::string guard =
+          guarded ? fmt::format("; the fold guard drew FAPs back in {} frames", guarded) : std::string();
       line(c, fmt::format("{} {} ({} frames)", S.label(), file.filename().string(), frames), pass,
-           pass ? describe(worst) : fmt::format("frame {}: {}", bad_frame, failure));
+           (pass ? describe(worst) : fmt::format("frame {}: {}", bad_frame, failure)) + guard);
     }
     return {};
   });
@@ -803,20 +805,22 @@ Expected<void> Runner::high_level_full(const ConformanceCase& c) {
   return each_subject([&](const Subject& S) -> Expected<void> {
     std::vector<float> out(S.neutral.size());
     auto check = [&](const char* what, int count, const std::function<void(FapFrame&, int)>& set) {
-      std::string failed;
+      std::string failed, guarded;
       for (int k = 1; k <= count; ++k) {
         FapFrame f;
         set(f, k);
         FapDecoder decoder(t, {});
         FapValues values{};
         decoder.push(f, values);
-        S.animator->animate(values, out);
+        if (S.animator->animate(values, out)) guarded += fmt::format("{}{}", guarded.empty() ? "" : ", ", k);
         const Soundness q = soundness(S, out, values);
         if (!sound(q, c))
           failed += fmt::format("{}{} {}: {}", failed.empty() ? "" : "; ", what, k, describe(q));
       }
       line(c, fmt::format("{} {} 1..{} at 63", S.label(), what, count), failed.empty(),
-           failed.empty() ? "every one sound" : failed);
+           (failed.empty() ? std::string("every one sound") : failed) +
+               (guarded.empty() ? std::string()
+                                : fmt::format("; the fold guard drew back {} {}", what, guarded)));
     };
     check("expression", 6, [](FapFrame& f, int k) {
       f.mask.set(2);

@@ -26,6 +26,7 @@ RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const 
   const Animator with_contact(neutral, rules), no_contact(neutral, without);
   const std::size_t nv = with_contact.vertex_count();
   std::vector<float> a(3 * nv), b(3 * nv), weights(rig.targets.size());
+  FapValues adjusted{};
   std::vector<Eigen::Quaternionf> local(J);
   std::vector<Eigen::Matrix3d> global(J);
 
@@ -33,8 +34,8 @@ RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const 
   std::vector<std::size_t> at;  // the frames
   std::vector<Eigen::VectorXd> rows;
   for (std::size_t f = 0; f < frames; ++f) {
-    with_contact.animate(values[f], a);
-    no_contact.animate(values[f], b);
+    with_contact.animate(values[f], a, &adjusted);
+    no_contact.pose(adjusted, b);  // the same values: only the contact differs
     Eigen::VectorXd row = Eigen::VectorXd::Zero(Eigen::Index(3 * m));
     bool any = false;
     for (std::size_t i = 0; i < m; ++i)
@@ -46,7 +47,7 @@ RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const 
     if (!any) continue;
     // Skinning turns a rest-pose offset by L = sum of w_j times joint j's rotation (its own and its
     // parents'); the offset that skinning turns into the correction is L^-1 times it.
-    rig.pose(rig.adjusted(values[f]), weights, local);
+    rig.pose(adjusted, weights, local);
     for (std::size_t j = 0; j < J; ++j) {
       const Eigen::Matrix3d R = local[j].cast<double>().normalized().toRotationMatrix();
       global[j] = rig.joints[j].parent >= 0 ? global[std::size_t(rig.joints[j].parent)] * R : R;

@@ -201,7 +201,7 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
       std::vector<std::vector<float>> turns(J);
       std::vector<Eigen::Quaternionf> q(J);
       for (std::size_t f = 0; f < frames; ++f) {
-        rig.pose(rig.adjusted(animation->values[f]), w, q);
+        rig.pose(animation->values[f], w, q);
         std::copy(w.begin(), w.end(), weights.begin() + std::ptrdiff_t(f * T));
         std::copy_n(own->weights.begin() + std::ptrdiff_t(f * S), S,
                     weights.begin() + std::ptrdiff_t(f * T + R));

@@ -285,12 +285,16 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
 
   testing::TempDir dir;
   double worst[3] = {0, 0, 0}, contact = 0;
+  int guarded = 0;
   std::size_t frames = 0;
   for (const char* name : {"xface-test.fap", "vreng-jag.fap"}) {
     RigAnimation a;
     a.name = name;
     a.values = decode(testing::corpus_dir() / "fap" / name, a.times);
     ASSERT_GT(a.values.size(), 10u);
+    const std::vector<FapValues> sent = a.values;
+    std::vector<float> scratch(3 * nv);
+    for (FapValues& v : a.values) guarded += animator.animate(FapValues(v), scratch, &v);  // as decode
     RigFileOptions o;
     o.file = dir.path() / (std::string(name) + ".glb");
     a.stream_targets = lip_contact_targets(h.rig, h.model.mesh, h.rules, a.values);
@@ -303,8 +307,8 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
     ASSERT_EQ(e.times.size(), a.values.size());
     std::vector<float> out(3 * nv), no_lip_contact(3 * nv);
     for (std::size_t f = 0; f < a.values.size(); ++f, ++frames) {
-      animator.animate(a.values[f], out);
-      without.animate(a.values[f], no_lip_contact);
+      animator.animate(sent[f], out);
+      without.pose(a.values[f], no_lip_contact);
       const auto p = e.frame(f);
       for (std::size_t v = 0; v < nv; ++v) {
         const Eigen::Vector3d fae(out[3 * v], out[3 * v + 1], out[3 * v + 2]);
@@ -318,9 +322,9 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
     }
   }
   std::printf(
-      "%zu frames, in head heights: morph targets and rigid head %.3g, rigid parts %.3g, blended %.3g; "
-      "lip contact moves %.3g\n",
-      frames, worst[0], worst[1], worst[2], contact);
+      "%zu frames (the fold guard drew back %d), in head heights: morph targets and rigid head %.3g, "
+      "rigid parts %.3g, blended %.3g; lip contact moves %.3g\n",
+      frames, guarded, worst[0], worst[1], worst[2], contact);
   EXPECT_GT(contact, 1e-3);  // lip contact moves the lips on these streams: the comparison holds it
   EXPECT_LT(worst[0], 1e-4);
   EXPECT_LT(worst[1], 1e-2);

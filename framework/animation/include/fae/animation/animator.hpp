@@ -9,12 +9,14 @@
 // stage turns everything. A vertex a rotation moves with weight w between 0 and 1 turns by
 // w times the full turn, about the same axis. Lip contact (fae/rules/lip_contact.hpp) runs between
 // the local and the head stage; joint limits (fae/rules/joint_limit.hpp)
-// and lid contact (fae/rules/lid_contact.hpp) adjust the values first.
+// and lid contact (fae/rules/lid_contact.hpp) adjust the values first, and the fold guard
+// (fae/animation/fold_guard.hpp) draws back FAPs sent together that would still turn a face over.
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "fae/animation/fold_guard.hpp"
 #include "fae/core/fap_table.hpp"
 #include "fae/mesh/mesh.hpp"
 #include "fae/rules/rule_generation.hpp"
@@ -27,8 +29,15 @@ class Animator {
 
   std::size_t vertex_count() const { return neutral_.size() / 3; }
   std::span<const float> neutral() const { return neutral_; }
-  // Writes 3 floats per vertex. out.size() must be 3 * vertex_count().
-  void animate(const FapValues& values, std::span<float> out) const noexcept;
+  // Writes 3 floats per vertex. out.size() must be 3 * vertex_count(). Returns whether the fold
+  // guard drew FAPs back; `adjusted`, when given, gets the values the rules ran with (after joint
+  // limits, lid contact and the guard).
+  bool animate(const FapValues& values, std::span<float> out, FapValues* adjusted = nullptr) const noexcept;
+  // The rules at values already adjusted (as animate's `adjusted`), with lip contact, without
+  // joint limits, lid contact or the guard.
+  void pose(const FapValues& adjusted, std::span<float> out) const noexcept;
+  const FoldGuard& fold_guard() const { return guard_; }
+  static constexpr int kGuardHalvings = 10;
 
  private:
   enum class Pass : std::uint8_t { displace, displace_shared, rotate_each, rotate_shared };
@@ -49,6 +58,8 @@ class Animator {
     Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
   };
   static void locate(const std::vector<float>& borders, double value, int& interval, double& offset) noexcept;
+  static void apply(const Compiled& c, const FapValues& values, float* out, const float* neutral) noexcept;
+  bool guard(FapValues& values, std::span<float> out) const noexcept;
   static void turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, float* out, const float* neutral,
                           std::size_t vertex) noexcept;
 
@@ -58,10 +69,12 @@ class Animator {
   LipContact lip_contact_;
   LidContact lid_contact_;
   JointLimits joints_;
+  FoldGuard guard_;
 };
 
-// The same result computed the plain way (double precision, rule by rule, exact angles): the
-// reference the animator is tested against.
+// The same result computed the plain way (double precision, rule by rule, exact angles) from the
+// values the rules run with (Animator::animate's `adjusted`): the reference the animator's posing
+// is tested against.
 MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const FapValues& values);
 
 }  // namespace fae

@@ -106,8 +106,8 @@ struct RigStreamTargets {
 // Lip contact on a stream. The rules' lip contact (fae/rules/lip_contact.hpp) takes back, frame by
 // frame, the part of each lip's motion that would pass through the other lip: a correction that
 // depends on all the lip FAPs of the frame at once, so no FAP's target can hold it. On a given
-// stream (values as sent, one per frame) the correction of each frame (the animator's positions
-// with lip contact minus without) is taken back through each vertex's skin to the rest pose, where
+// stream (values as the animator ran them, one per frame) the correction of each frame (the animator's
+// positions with lip contact minus without) is taken back through each vertex's skin to the rest pose, where
 // a morph target acts (skinning is linear, so it gives the correction back exactly), and the
 // frames' corrections are written as a few targets with weights per frame: frames reduced by
 // Gram-Schmidt, the frame with the largest remaining correction first, until no vertex of any
@@ -116,8 +116,10 @@ struct RigStreamTargets {
 RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const RuleSet& rules,
                                      std::span<const FapValues> values);
 
-// A stream on the rig: values[i] (as sent, before adjustment) from times[i] (seconds, increasing),
-// and the stream's own targets (lip contact) with their weights per frame.
+// A stream on the rig: values[i] from times[i] (seconds, increasing), and the stream's own targets
+// (lip contact) with their weights per frame. The values are those the rules run with, as the
+// animator adjusted them (Animator::animate's `adjusted`: joint limits, lid contact and the fold
+// guard), or as Rig::adjusted adjusts values as sent (without the guard, which needs the mesh).
 struct RigAnimation {
   std::string name;
   std::vector<float> times;

@@ -1,0 +1,44 @@
+#pragma once
+// The fold guard: what the certificates leave to the frame. Each FAP alone is certified over its
+// working range (fae/rules/fold_certificate.hpp) and pairs and triples of FAPs that move the same
+// skin are drawn back along rays of their ranges (fae/rules/joint_limit.hpp); more FAPs at once on
+// one patch of skin (an eye's lid, its brow's three raises and its squeeze; a lip corner's five)
+// can still turn a face over between them. Each frame, on the posed mesh (the head's turn included),
+// every face that two or more of the frame's FAPs (the head's left out) move is tested: a face is
+// turned over when its normal has a negative dot product with its neutral normal (as the suites
+// and the issue's outside check count it). When one is, the animator draws the FAPs that move the turned
+// faces back together, by the largest common factor that leaves no face turned (docs/movements.md, "Fold
+// guard").
+#include <bitset>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fae/core/fap_table.hpp"
+#include "fae/mesh/mesh.hpp"
+#include "fae/rules/rule.hpp"
+
+namespace fae {
+
+using FapMask = std::bitset<kFapCount + 1>;  // bit n: FAP n
+
+class FoldGuard {
+ public:
+  FoldGuard() = default;
+  // The faces of `neutral` that two or more rules move (the head's turns left out: they turn the
+  // whole head rigidly).
+  FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules);
+
+  bool empty() const { return faps_.empty(); }
+  std::size_t face_count() const { return faps_.size(); }
+  // Whether any of the faces that `active` FAPs move is turned over in the positions `p` (3 floats
+  // a vertex); `moving` gets the active FAPs that move the turned faces.
+  bool turned(std::span<const float> p, const FapMask& active, FapMask& moving) const noexcept;
+
+ private:
+  std::vector<std::int32_t> corners_;  // 3 vertices a face
+  std::vector<float> normals_;         // 3 floats a face: its neutral normal, unnormalised
+  std::vector<FapMask> faps_;          // a face's FAPs: those whose rules move one of its vertices
+};
+
+}  // namespace fae
