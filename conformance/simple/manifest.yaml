@@ -57,7 +57,7 @@ cases:
 
   - id: corpus_files
     check: corpus
-    known_open: "issue 12: FAPs sent together: an eyelid's turn with its brow's pull lets the lid dip into the eyeball by 1-4% of its radius, and one to two faces fold by the neighbour test in some frames (26 of 153 file runs on the three heads and three weightings; no face turns past 90 degrees, the outside measure, the fold guard drawing FAPs back where it would); fae conformance lists each"
+    known_open: "issue 12: FAPs sent together: one or two faces fold by the neighbour test in a frame (the mouth corners, builtin:2000's upper lid margin) in 6 of 153 file runs on the three heads and three weightings; no face turns past 90 degrees, the outside measure (the fold guard draws FAPs back where one would), and no lid dips into an eyeball (eyeball contact); fae conformance lists each"
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
     strain: 4.0
     lips_tolerance: 0.02
@@ -87,7 +87,7 @@ cases:
   - id: expressions_and_visemes_full
     check: high_level_full
     what: each expression (1..6) and each viseme (1..14) alone at intensity 63 keeps the face sound
-    known_open: "issue 12 (points 5 and 8): 10 of its 18 lines fail: lids dip 1-7% of the eyeball's radius into it (expressions 2, 3, 5), and visemes 13 and 14 fold one or two faces by the neighbour test on quad; the tables are not retuned yet"
+    known_open: "issue 12 (points 5 and 8): 6 of its 18 lines fail: one or two faces fold by the neighbour test (expression 3 on builtin:2000, visemes 13 and 14 on quad); the tables are not retuned yet"
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01

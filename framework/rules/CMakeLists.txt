@@ -3,6 +3,7 @@
 # contact, and the soundness measure of posed meshes.
 fae_add_stage(rules DEPENDS core mesh model
   SOURCES
+    src/eyeball_contact.cpp
     src/fold_certificate.cpp
     src/joint_limit.cpp
     src/lid_contact.cpp

@@ -97,7 +97,7 @@ void Animator::locate(const std::vector<float>& b, double F, int& base, double& 
   offset = F - b[static_cast<std::size_t>(base)];
 }
 
-Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
+Animator::Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOptions& options) {
   neutral_.resize(static_cast<std::size_t>(neutral.V.rows()) * 3);
   for (Eigen::Index v = 0; v < neutral.V.rows(); ++v)
     for (int c = 0; c < 3; ++c)
@@ -158,7 +158,8 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules) {
   if (rules.lip_contact.knots.size() <= LipContact::kMaxKnots) lip_contact_ = rules.lip_contact;
   lid_contact_ = rules.lid_contact;
   joints_ = rules.joints;
-  guard_ = FoldGuard(neutral, rules.rules);
+  if (options.eyeball_contact) eyeball_contact_ = make_eyeball_contact(neutral, rules.rules);
+  if (options.fold_guard) guard_ = FoldGuard(neutral, rules.rules);
 }
 
 bool Animator::animate(const FapValues& sent, std::span<float> out, FapValues* adjusted) const noexcept {
@@ -173,11 +174,13 @@ bool Animator::animate(const FapValues& sent, std::span<float> out, FapValues* a
 
 void Animator::pose(const FapValues& values, std::span<float> out) const noexcept {
   std::copy(neutral_.begin(), neutral_.end(), out.begin());
-  for (std::size_t pass = 0; pass < passes_.size(); ++pass) {
-    if (pass == first_head_pass_) lip_contact_.apply(out, neutral_);
-    apply(passes_[pass], values, out.data(), neutral_.data());
+  for (std::size_t pass = 0; pass <= passes_.size(); ++pass) {
+    if (pass == first_head_pass_) {
+      lip_contact_.apply(out, neutral_);
+      eyeball_contact_.apply(values, out);
+    }
+    if (pass < passes_.size()) apply(passes_[pass], values, out.data(), neutral_.data());
   }
-  if (first_head_pass_ == passes_.size()) lip_contact_.apply(out, neutral_);
 }
 
 // The fold guard (fae/animation/fold_guard.hpp) on the posed frame, the head's turn included (a
@@ -342,7 +345,8 @@ MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const Fap
   for (RuleStage stage : {RuleStage::rigid_parts, RuleStage::local, RuleStage::head}) {
     if (stage == RuleStage::head) {
       V += local;
-      if (!rules.lip_contact.empty()) {
+      const EyeballContact eyeballs = make_eyeball_contact(neutral, rules.rules);
+      if (!rules.lip_contact.empty() || !eyeballs.empty()) {
         std::vector<float> p(static_cast<std::size_t>(V.size())), p0(p.size());
         for (Eigen::Index v = 0; v < V.rows(); ++v)
           for (int k = 0; k < 3; ++k) {
@@ -350,9 +354,11 @@ MatrixX3d animate_reference(const Mesh& neutral, const RuleSet& rules, const Fap
             p0[static_cast<std::size_t>(v * 3 + k)] = static_cast<float>(neutral.V(v, k));
           }
         rules.lip_contact.apply(p, p0);
-        for (Eigen::Index v = 0; v < V.rows(); ++v)  // only what the contact moved
-          if (const float y = p[static_cast<std::size_t>(v * 3 + 1)]; y != static_cast<float>(V(v, 1)))
-            V(v, 1) = y;
+        eyeballs.apply(values, p);
+        for (Eigen::Index v = 0; v < V.rows(); ++v)  // only what the contacts moved
+          for (int k = 0; k < 3; ++k)
+            if (const float x = p[static_cast<std::size_t>(v * 3 + k)]; x != static_cast<float>(V(v, k)))
+              V(v, k) = x;
       }
     }
     for (const Rule& r : rules.rules) {

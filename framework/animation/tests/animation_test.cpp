@@ -367,6 +367,95 @@ TEST(JointLimits, DrawTriplesBackAlongEachOfTheirRays) {
   EXPECT_EQ(a, 90);
 }
 
+// How far the lid vertices (the lid FAPs' domains) are inside an eyeball, as the Simple suite
+// measures it: below min(radius, neutral distance) from the ball's pivot, in radii.
+double lid_depth(const FaceModel& model, const std::vector<float>& p) {
+  double worst = 0;
+  for (const char* name : {"eye_l", "eye_r"}) {
+    const RigidPart* ball = model.rigid_part(name);
+    if (!ball) continue;
+    const double r = body_radius(model.mesh, *ball);
+    for (int lid : {19, 20, 21, 22})
+      for (int v : model.fap[std::size_t(lid)].domain) {
+        const double allowed = std::min(r, (model.mesh.V.row(v).transpose() - ball->pivot).norm());
+        worst = std::max(worst, (allowed - (at(p, v) - ball->pivot).norm()) / r);
+      }
+  }
+  return worst;
+}
+
+// Expression 2 (sadness) at full intensity, as the built-in tables give it, takes the upper lids
+// into the eyeballs on builtin:2000 with the rules alone; eyeball contact puts them back on the
+// balls, the skin elsewhere untouched.
+TEST(EyeballContact, PutsLidsTakenIntoTheBallBackOnIt) {
+  const Built& b = head();
+  FapValues values{};
+  for (auto [n, v] : std::initializer_list<std::pair<int, double>>{{5, 110},
+                                                                   {12, -260},
+                                                                   {13, -260},
+                                                                   {18, 140},
+                                                                   {19, 300},
+                                                                   {20, 300},
+                                                                   {31, 260},
+                                                                   {32, 260},
+                                                                   {33, 40},
+                                                                   {34, 40},
+                                                                   {35, -160},
+                                                                   {36, -160},
+                                                                   {37, 90},
+                                                                   {38, 90},
+                                                                   {52, 80},
+                                                                   {59, -260},
+                                                                   {60, -260}})
+    values[std::size_t(n)] = v;
+  b.rules.joints.apply(values);
+  b.rules.lid_contact.apply(values);
+  const Animator with(b.model.mesh, b.rules, AnimatorOptions{true, false}),
+      without(b.model.mesh, b.rules, AnimatorOptions{false, false});
+  std::vector<float> p(with.vertex_count() * 3), q(p.size());
+  with.pose(values, p);
+  without.pose(values, q);
+  EXPECT_GT(lid_depth(b.model, q), 0.01);
+  EXPECT_LT(lid_depth(b.model, p), 1e-5);
+  const EyeballContact contact = make_eyeball_contact(b.model.mesh, b.rules.rules);
+  ASSERT_EQ(contact.balls.size(), 2u);
+  std::vector<char> lid(with.vertex_count(), 0);
+  for (const auto& l : contact.lids) lid[std::size_t(l.vertex)] = 1;
+  int moved = 0;
+  for (std::size_t v = 0; v < lid.size(); ++v) {
+    const bool same = p[3 * v] == q[3 * v] && p[3 * v + 1] == q[3 * v + 1] && p[3 * v + 2] == q[3 * v + 2];
+    if (!lid[v]) {
+      EXPECT_TRUE(same) << "vertex " << v << " is no lid vertex";
+    }
+    moved += !same;
+  }
+  EXPECT_GT(moved, 0);
+}
+
+// The ball's centre moves with its thrust as the thrust's rule moves the ball.
+TEST(EyeballContact, TheCentreFollowsTheThrust) {
+  const Built& b = head();
+  const EyeballContact contact = make_eyeball_contact(b.model.mesh, b.rules.rules);
+  const RuleSet& rules = b.rules;
+  const Animator alone(b.model.mesh, rules, AnimatorOptions{false, false});
+  std::vector<float> p(alone.vertex_count() * 3);
+  for (const auto& ball : contact.balls) {
+    ASSERT_NE(ball.thrust, 0);
+    const Rule* turn = nullptr;
+    for (const Rule& r : rules.rules)
+      if (r.fap == (ball.thrust == 27 ? 23 : 24)) turn = &r;
+    ASSERT_NE(turn, nullptr);
+    const int v = turn->vertices.front();  // a vertex of the ball
+    for (double F : {-120.0, 60.0, 150.0}) {
+      FapValues values{};
+      values[std::size_t(ball.thrust)] = F;
+      alone.pose(values, p);
+      const Eigen::Vector3f moved = at(p, v).cast<float>() - b.model.mesh.V.row(v).transpose().cast<float>();
+      EXPECT_LT((contact.centre(ball, values) - ball.centre - moved).norm(), 1e-4f * ball.radius) << F;
+    }
+  }
+}
+
 // Two FAPs each of which alone moves the centre of a flat 5 x 5 grid (unit spacing) along +x by
 // one unit per FAP unit, each harmless up to 0.9 alone; together at 0.9 each the centre passes its
 // neighbour at x + 1 and faces turn over. The guard draws both back by the largest common factor

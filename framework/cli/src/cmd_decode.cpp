@@ -146,7 +146,7 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
       RigFileOptions r;
       r.file = gltf_file;
       r.name = stream_on_rig.name;
-      stream_on_rig.stream_targets = lip_contact_targets(*rig, model.mesh, rules, stream_on_rig.values);
+      stream_on_rig.stream_targets = contact_targets(*rig, model.mesh, rules, stream_on_rig.values);
       written.push_back(take(write_rig(*rig, model.mesh, r, &stream_on_rig), diag, host));
     }
     decoder.report(diag);

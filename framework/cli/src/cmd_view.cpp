@@ -142,7 +142,7 @@ int run_view(const HostOptions& host, const ViewOptions& o) {
       std::vector<float> scratch(animator.vertex_count() * 3);
       for (std::size_t f = 0; f < animation.values.size(); ++f)
         animator.animate(animation.values[f], scratch, &on_rig.values[f]);
-      on_rig.stream_targets = lip_contact_targets(rig, model.mesh, rules, on_rig.values);
+      on_rig.stream_targets = contact_targets(rig, model.mesh, rules, on_rig.values);
       const std::string report = take(write_rig(rig, model.mesh, file, &on_rig));
       if (!host.quiet) fmt::print("wrote {}\n", report);
       data["rigs"].push_back({{"label", label},

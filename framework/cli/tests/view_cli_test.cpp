@@ -25,7 +25,8 @@ TEST(RigCli, WritesARigAndSaysWhatIsInIt) {
   const auto run = fae("rig --model builtin:2000 -o " + (dir.path() / "r" / "head.glb").string());
   ASSERT_EQ(run.code, 0) << run.out;
   EXPECT_TRUE(testing::has(run.out, "morph targets for 58 FAPs")) << run.out;
-  EXPECT_TRUE(testing::has(run.out, "lip contact")) << run.out;  // what the rig leaves out is said
+  EXPECT_TRUE(testing::has(run.out, "lip and eyeball contact"))
+      << run.out;  // what the rig leaves out is said
   EXPECT_GT(std::filesystem::file_size(dir.path() / "r" / "head.glb"), 100000u);
 }
 

@@ -213,7 +213,7 @@ Expected<Subject*> Runner::subject(const std::string& spec, const std::string& w
     alone.lip_contact = {};
     alone.lid_contact = {};
     alone.joints = {};
-    s->rules_alone = std::make_unique<Animator>(s->model.mesh, alone);
+    s->rules_alone = std::make_unique<Animator>(s->model.mesh, alone, AnimatorOptions{false, false});
   }
   const auto n = s->animator->neutral();
   s->neutral.assign(n.begin(), n.end());

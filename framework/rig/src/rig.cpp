@@ -227,9 +227,10 @@ Expected<Rig> make_rig(const Mesh& neutral, const RuleSet& rules, const RigOptio
   rig.lid_contact = rules.lid_contact;
   if (!rules.lip_contact.empty())
     rig.notes.push_back(
-        "lip contact (the lips meeting, not crossing) is a correction per frame: a stream written on the "
-        "rig (fae decode, fae view) carries it as targets of its own; an engine posing the rig from FAP "
-        "values alone has none, and there the lips may cross");
+        "lip and eyeball contact (the lips meeting, not crossing; the lids sliding over the eyeballs) are "
+        "corrections per frame: a stream written on the rig (fae decode, fae view) carries them as targets "
+        "of its own; an engine posing the rig from FAP values alone has none, and there the lips may cross "
+        "and a lid dip into an eyeball");
 
   // Turns of the rigid parts and the head become joints; the rest, targets.
   std::vector<Group> groups;

@@ -1,4 +1,5 @@
-// Lip contact on a stream as morph targets of that stream (fae/rig/rig.hpp, docs/rig.md).
+// The contacts on a stream (lip and eyeball contact) as morph targets of that stream
+// (fae/rig/rig.hpp, docs/rig.md).
 #include <fmt/format.h>
 
 #include <Eigen/LU>
@@ -10,20 +11,26 @@
 
 namespace fae {
 
-RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const RuleSet& rules,
-                                     std::span<const FapValues> values) {
+RigStreamTargets contact_targets(const Rig& rig, const Mesh& neutral, const RuleSet& rules,
+                                 std::span<const FapValues> values) {
   RigStreamTargets out;
-  if (rules.lip_contact.empty() || values.empty()) return out;
-  std::vector<std::uint32_t> vertices;  // the vertices the contact can move, increasing
+  if (values.empty()) return out;
+  const EyeballContact eyeballs = make_eyeball_contact(neutral, rules.rules);
+  std::vector<std::uint32_t> vertices;  // the vertices the contacts can move, increasing
   for (const LipContact::Follower& f : rules.lip_contact.followers)
     vertices.push_back(static_cast<std::uint32_t>(f.vertex));
+  for (const EyeballContact::Lid& lid : eyeballs.lids)
+    vertices.push_back(static_cast<std::uint32_t>(lid.vertex));
+  if (vertices.empty()) return out;
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   const std::size_t m = vertices.size(), frames = values.size(), J = rig.joints.size();
 
   RuleSet without = rules;
   without.lip_contact = {};
-  const Animator with_contact(neutral, rules), no_contact(neutral, without);
+  AnimatorOptions no_eyeballs;
+  no_eyeballs.eyeball_contact = false;
+  const Animator with_contact(neutral, rules), no_contact(neutral, without, no_eyeballs);
   const std::size_t nv = with_contact.vertex_count();
   std::vector<float> a(3 * nv), b(3 * nv), weights(rig.targets.size());
   FapValues adjusted{};
@@ -101,7 +108,7 @@ RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const 
   for (std::size_t k = 0; k < K; ++k) {
     const double scale = std::max(coord.col(Eigen::Index(k)).cwiseAbs().maxCoeff(), 1e-300);
     RigTarget t;
-    t.name = fmt::format("lip_contact_{}", k + 1);
+    t.name = fmt::format("contact_{}", k + 1);
     for (std::size_t i = 0; i < m; ++i) {
       const Eigen::Vector3d d = scale * basis[k].segment<3>(Eigen::Index(3 * i));
       if (d.squaredNorm() == 0) continue;

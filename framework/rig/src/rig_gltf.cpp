@@ -116,7 +116,7 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
       targets.push_back({{"POSITION", a}});
       names.push_back(t.name);
       Json d = {{"fap", t.fap}, {"from", t.from}, {"to", t.to}};
-      if (t.fap == 0) d = {{"stream", "lip_contact"}};  // weighted by the animation alone
+      if (t.fap == 0) d = {{"stream", "contact"}};  // weighted by the animation alone
       if (t.open_below) d["open_below"] = true;
       if (t.open_above) d["open_above"] = true;
       described.push_back(std::move(d));
@@ -248,7 +248,7 @@ Expected<std::string> write_rig(const Rig& rig, const Mesh& neutral, const RigFi
     return fmt::format("{}: glTF 2.0 rig, {} vertices, {} morph targets for {} FAPs, {} joints{}{}, {}",
                        where, nv, rig.targets.size(), faps, skinned ? rig.joints.size() : 0,
                        frames ? fmt::format(", an animation of {} frames", frames) : std::string(),
-                       contact ? fmt::format(" and {} lip contact targets of its own (within {:.2g} units)",
+                       contact ? fmt::format(" and {} contact targets of its own (within {:.2g} units)",
                                              contact, own->largest_error)
                                : std::string(),
                        human_bytes(bytes));

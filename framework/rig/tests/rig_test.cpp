@@ -121,9 +121,9 @@ TEST(Rig, TargetsFollowTheirRulesWithinTheTolerance) {
   EXPECT_LT(worst, 2 * rig.tolerance + 1e-6 * h.height) << "head heights: " << worst / h.height;
 }
 
-// Lip contact on a stream: targets only where the lips meet, over the lip vertices the contact
-// moves, weights in [-1, 1], every frame's correction held within the tolerance.
-TEST(Rig, LipContactTargetsHoldTheStreamsCorrections) {
+// The contacts on a stream: targets only where the lips meet (or a lid meets a ball), over the
+// vertices the contacts move, weights in [-1, 1], every frame's correction held within the tolerance.
+TEST(Rig, ContactTargetsHoldTheStreamsCorrections) {
   const Head& h = head("builtin:2000");
   ASSERT_FALSE(h.rules.lip_contact.empty());
   std::vector<FapValues> apart(20), pressed(40);
@@ -131,7 +131,7 @@ TEST(Rig, LipContactTargetsHoldTheStreamsCorrections) {
     apart[f][3] = 15.0 * double(f);   // the jaw opens
     apart[f][4] = -10.0 * double(f);  // the upper lip rises
   }
-  EXPECT_TRUE(lip_contact_targets(h.rig, h.model.mesh, h.rules, apart).targets.empty());
+  EXPECT_TRUE(contact_targets(h.rig, h.model.mesh, h.rules, apart).targets.empty());
   for (std::size_t f = 0; f < pressed.size(); ++f) {
     const double s = double(f % 10) / 9;
     pressed[f][4] = 250 * s;                      // the upper lip down onto the lower one
@@ -140,7 +140,7 @@ TEST(Rig, LipContactTargetsHoldTheStreamsCorrections) {
     pressed[f][12] = pressed[f][13] = -100 * s;   // the corners down
     pressed[f][48] = 20000.0 * s;                 // the head nodding
   }
-  const RigStreamTargets t = lip_contact_targets(h.rig, h.model.mesh, h.rules, pressed);
+  const RigStreamTargets t = contact_targets(h.rig, h.model.mesh, h.rules, pressed);
   ASSERT_FALSE(t.targets.empty());
   EXPECT_LE(t.targets.size(), pressed.size());
   ASSERT_EQ(t.weights.size(), t.targets.size() * pressed.size());
@@ -149,6 +149,8 @@ TEST(Rig, LipContactTargetsHoldTheStreamsCorrections) {
   for (float w : t.weights) EXPECT_LE(std::abs(w), 1.0f + 1e-6f);
   std::set<std::uint32_t> lips;
   for (const auto& f : h.rules.lip_contact.followers) lips.insert(std::uint32_t(f.vertex));
+  for (const auto& lid : make_eyeball_contact(h.model.mesh, h.rules.rules).lids)
+    lips.insert(std::uint32_t(lid.vertex));
   for (const RigTarget& target : t.targets) {
     EXPECT_EQ(target.fap, 0);
     EXPECT_EQ(target.delta.size(), 3 * target.vertices.size());
@@ -261,15 +263,17 @@ std::vector<FapValues> decode(const std::filesystem::path& file, std::vector<flo
 // the targets' tolerance); turned by a rigid part with weight 1 (the jaw and the eyeballs: glTF
 // turns the morphed position, the animator adds local displacements after the turn); blended
 // between joints (the neck, the jaw's fall-off: w R + (1 - w) I against a turn by w times the
-// angle). The animator runs with lip contact, which the file carries as targets of the stream's
-// own; how far lip contact moves the lips is measured too, so that the comparison is known to
-// include it. The figures are those of docs/rig.md.
+// angle). The animator runs with lip and eyeball contact, which the file carries as targets of
+// the stream's own; how far the contacts move the skin is measured too, so that the comparison is
+// known to include them. The figures are those of docs/rig.md.
 TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
   FAE_REQUIRE_CORPUS();
   const Head& h = head("builtin:10000");
   RuleSet no_contact = h.rules;
   no_contact.lip_contact = {};
-  const Animator animator(h.model.mesh, h.rules), without(h.model.mesh, no_contact);
+  AnimatorOptions no_eyeballs;
+  no_eyeballs.eyeball_contact = false;
+  const Animator animator(h.model.mesh, h.rules), without(h.model.mesh, no_contact, no_eyeballs);
   const std::size_t nv = animator.vertex_count();
   std::vector<int> kind(nv);
   int counted[3] = {0, 0, 0};
@@ -297,7 +301,7 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
     for (FapValues& v : a.values) guarded += animator.animate(FapValues(v), scratch, &v);  // as decode
     RigFileOptions o;
     o.file = dir.path() / (std::string(name) + ".glb");
-    a.stream_targets = lip_contact_targets(h.rig, h.model.mesh, h.rules, a.values);
+    a.stream_targets = contact_targets(h.rig, h.model.mesh, h.rules, a.values);
     EXPECT_FALSE(a.stream_targets.targets.empty()) << name;
     EXPECT_LE(a.stream_targets.largest_error, h.rig.tolerance) << name;
     auto report = write_rig(h.rig, h.model.mesh, o, &a);
@@ -323,9 +327,9 @@ TEST(Rig, TheFileEvaluatedAsGltfGivesTheAnimatorsFrames) {
   }
   std::printf(
       "%zu frames (the fold guard drew back %d), in head heights: morph targets and rigid head %.3g, "
-      "rigid parts %.3g, blended %.3g; lip contact moves %.3g\n",
+      "rigid parts %.3g, blended %.3g; the contacts move %.3g\n",
       frames, guarded, worst[0], worst[1], worst[2], contact);
-  EXPECT_GT(contact, 1e-3);  // lip contact moves the lips on these streams: the comparison holds it
+  EXPECT_GT(contact, 1e-3);  // the contacts move the skin on these streams: the comparison holds them
   EXPECT_LT(worst[0], 1e-4);
   EXPECT_LT(worst[1], 1e-2);
   EXPECT_LT(worst[2], 1.2e-2);

@@ -7,10 +7,10 @@
 // Order: the rigid-parts stage turns the neutral positions (eyeballs, jaw with what it
 // carries); the local stage adds each rule's displacement from the neutral position; the head
 // stage turns everything. A vertex a rotation moves with weight w between 0 and 1 turns by
-// w times the full turn, about the same axis. Lip contact (fae/rules/lip_contact.hpp) runs between
-// the local and the head stage; joint limits (fae/rules/joint_limit.hpp)
-// and lid contact (fae/rules/lid_contact.hpp) adjust the values first, and the fold guard
-// (fae/animation/fold_guard.hpp) draws back FAPs sent together that would still turn a face over.
+// w times the full turn, about the same axis. Lip contact (fae/rules/lip_contact.hpp) and eyeball
+// contact (fae/rules/eyeball_contact.hpp) run between the local and the head stage; joint limits
+// (fae/rules/joint_limit.hpp) and lid contact (fae/rules/lid_contact.hpp) adjust the values first, and the
+// fold guard (fae/animation/fold_guard.hpp) draws back FAPs sent together that would still turn a face over.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -19,13 +19,19 @@
 #include "fae/animation/fold_guard.hpp"
 #include "fae/core/fap_table.hpp"
 #include "fae/mesh/mesh.hpp"
+#include "fae/rules/eyeball_contact.hpp"
 #include "fae/rules/rule_generation.hpp"
 
 namespace fae {
 
+struct AnimatorOptions {
+  bool eyeball_contact = true;  // lids kept out of the eyeballs (fae/rules/eyeball_contact.hpp)
+  bool fold_guard = true;       // fae/animation/fold_guard.hpp
+};
+
 class Animator {
  public:
-  Animator(const Mesh& neutral, const RuleSet& rules);
+  Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOptions& options = {});
 
   std::size_t vertex_count() const { return neutral_.size() / 3; }
   std::span<const float> neutral() const { return neutral_; }
@@ -67,6 +73,7 @@ class Animator {
   std::vector<Compiled> passes_;
   std::size_t first_head_pass_ = 0;  // where the head stage starts in passes_
   LipContact lip_contact_;
+  EyeballContact eyeball_contact_;
   LidContact lid_contact_;
   JointLimits joints_;
   FoldGuard guard_;

@@ -14,8 +14,8 @@
 // weight w between 0 and 1 blends w R + (1 - w) I where the animator turns by w times the angle
 // (the neck); glTF turns a vertex's morphed position with its joint, where the animator adds a
 // local displacement after the jaw has turned (the lower lip with the jaw open); and lip contact,
-// a correction per frame that no FAP's own target can hold, is in a stream written on the rig
-// (lip_contact_targets below) but not in the rig an engine drives from FAP values.
+// and eyeball contact, corrections per frame that no FAP's own target can hold, are in a stream
+// written on the rig (contact_targets below) but not in the rig an engine drives from FAP values.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -97,24 +97,25 @@ Expected<Rig> make_rig(const Mesh& neutral, const RuleSet& rules, const RigOptio
 // Morph targets of one stream, not of a FAP: weights[f * targets.size() + k] is target k's weight
 // at frame f.
 struct RigStreamTargets {
-  std::vector<RigTarget> targets;  // fap 0, named lip_contact_1, lip_contact_2, ...
+  std::vector<RigTarget> targets;  // fap 0, named contact_1, contact_2, ...
   std::vector<float> weights;
   double largest_correction = 0;  // model units: the most the correction moves a vertex
   double largest_error = 0;       // model units: the farthest the targets leave a vertex from it
 };
 
-// Lip contact on a stream. The rules' lip contact (fae/rules/lip_contact.hpp) takes back, frame by
-// frame, the part of each lip's motion that would pass through the other lip: a correction that
-// depends on all the lip FAPs of the frame at once, so no FAP's target can hold it. On a given
-// stream (values as the animator ran them, one per frame) the correction of each frame (the animator's
-// positions with lip contact minus without) is taken back through each vertex's skin to the rest pose, where
-// a morph target acts (skinning is linear, so it gives the correction back exactly), and the
-// frames' corrections are written as a few targets with weights per frame: frames reduced by
-// Gram-Schmidt, the frame with the largest remaining correction first, until no vertex of any
-// frame is farther than the rig's tolerance from its correction. Empty when the rules have no lip
-// contact or the stream never brings the lips together.
-RigStreamTargets lip_contact_targets(const Rig& rig, const Mesh& neutral, const RuleSet& rules,
-                                     std::span<const FapValues> values);
+// The contacts on a stream. Lip contact (fae/rules/lip_contact.hpp) takes back, frame by frame,
+// the part of each lip's motion that would pass through the other lip, and eyeball contact
+// (fae/rules/eyeball_contact.hpp) puts lid skin that FAPs together take into an eyeball back on
+// it: corrections that depend on all the frame's FAPs at once, so no FAP's target can hold them.
+// On a given stream (values as the animator ran them, one per frame) the correction of each frame
+// (the animator's positions with the contacts minus without) is taken back through each vertex's
+// skin to the rest pose, where a morph target acts (skinning is linear, so it gives the
+// correction back exactly), and the frames' corrections are written as a few targets with
+// weights per frame: frames reduced by Gram-Schmidt, the frame with the largest remaining
+// correction first, until no vertex of any frame is farther than half the rig's tolerance from
+// its correction. Empty when the stream never brings the lips together or a lid into a ball.
+RigStreamTargets contact_targets(const Rig& rig, const Mesh& neutral, const RuleSet& rules,
+                                 std::span<const FapValues> values);
 
 // A stream on the rig: values[i] from times[i] (seconds, increasing), and the stream's own targets
 // (lip contact) with their weights per frame. The values are those the rules run with, as the
