@@ -39,7 +39,7 @@ cases:
   - id: working_range_sweep
     check: sweep
     what: every FAP alone across its working range keeps the face sound
-    known_open: "issue 12: on the built-in heads a few FAPs alone still fold one to six faces by the neighbour test between its samples (the lower lip's drop at -1432, the brows' squeeze), or strain the tongue past 4 (shift_tongue_tip at 687); fae conformance lists each"
+    known_open: "issue 12: on the built-in heads the brow's squeeze alone folds a face by the neighbour test between its certificate's samples (squeeze_r_eyebrow at -239 with raised_cosine on builtin:2000, which only the fold guard keeps sound, and a FAP alone inside its working range must be sound by its rule), and the tongue tip's shift strains past 4 (shift_tongue_tip at 687); fae conformance lists each"
     working_range: 1
     steps: 17
     strain: 4.0
@@ -48,7 +48,7 @@ cases:
 
   - id: full_range_sweep
     check: sweep
-    known_open: "issue 12: as working_range_sweep, and beyond the working range where the rules hold at their certificate's end (raise_b_midlip at 1860 with the lip contact); fae conformance lists each"
+    known_open: "issue 12: as working_range_sweep (beyond the working range the fold guard may draw a FAP back where its rule held at its certificate's end would fold: raise_b_midlip past 1593 on builtin:10000; the lines say where); fae conformance lists each"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|
@@ -57,7 +57,6 @@ cases:
 
   - id: corpus_files
     check: corpus
-    known_open: "issue 12: FAPs sent together: one or two faces fold by the neighbour test in a frame (the mouth corners, builtin:2000's upper lid margin) in 6 of 153 file runs on the three heads and three weightings; no face turns past 90 degrees, the outside measure (the fold guard draws FAPs back where one would), and no lid dips into an eyeball (eyeball contact); fae conformance lists each"
     what: every frame of every corpus file decodes soundly (symmetry fill-in on)
     strain: 4.0
     lips_tolerance: 0.02
@@ -87,7 +86,6 @@ cases:
   - id: expressions_and_visemes_full
     check: high_level_full
     what: each expression (1..6) and each viseme (1..14) alone at intensity 63 keeps the face sound
-    known_open: "issue 12 (points 5 and 8): 6 of its 18 lines fail: one or two faces fold by the neighbour test (expression 3 on builtin:2000, visemes 13 and 14 on quad); the tables are not retuned yet"
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01

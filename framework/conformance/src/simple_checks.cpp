@@ -588,11 +588,22 @@ Expected<void> Runner::sweep(const ConformanceCase& c) {
       Soundness worst;
       double at_value = 0;
       bool ok = true;
+      std::string guarded, worst_note;
       for (int k = 0; k < steps; ++k) {
         const double v = lo + (hi - lo) * k / (steps - 1);
-        FapValues values{};
+        FapValues values{}, adjusted{};
         values[static_cast<std::size_t>(n)] = v;
-        S.animator->animate(values, out);
+        if (S.animator->animate(values, out, &adjusted)) {
+          guarded += fmt::format("{}{} to {:.4g}", guarded.empty() ? "" : ", ", v,
+                                 adjusted[static_cast<std::size_t>(n)]);
+          // Inside its working range a FAP alone must be sound by its rule, not by the guard.
+          if (ok && v >= working_range(n).low && v <= working_range(n).high) {
+            ok = false;
+            at_value = v;
+            worst = soundness(S, out, values);
+            worst_note = "; its rule alone folds there (the fold guard drew it back)";
+          }
+        }
         const Soundness q = soundness(S, out, values);
         if (!sound(q, c) && ok) {
           ok = false;
@@ -606,7 +617,8 @@ Expected<void> Runner::sweep(const ConformanceCase& c) {
         }
       }
       line(c, fmt::format("{} FAP {} {} over [{}, {}]", S.label(), n, fap_info(n).name, lo, hi), ok,
-           ok ? describe(worst) : fmt::format("at {}: {}", at_value, describe(worst)));
+           (ok ? describe(worst) : fmt::format("at {}: {}{}", at_value, describe(worst), worst_note)) +
+               (guarded.empty() ? std::string() : "; the fold guard drew back " + guarded));
     }
     return {};
   });

@@ -4,11 +4,13 @@
 // skin are drawn back along rays of their ranges (fae/rules/joint_limit.hpp); more FAPs at once on
 // one patch of skin (an eye's lid, its brow's three raises and its squeeze; a lip corner's five)
 // can still turn a face over between them. Each frame, on the posed mesh (the head's turn included),
-// every face that two or more of the frame's FAPs (the head's left out) move is tested: a face is
-// turned over when its normal has a negative dot product with its neutral normal (as the suites
-// and the issue's outside check count it). When one is, the animator draws the FAPs that move the turned
-// faces back together, by the largest common factor that leaves no face turned (docs/movements.md, "Fold
-// guard").
+// every face that two or more rules (not the head's) move and a FAP of the frame moves is tested:
+// it is turned over when its normal has a negative dot product with its neutral normal (as the
+// suites and the issue's outside check count it), and, when it is tilted more than kTiltDegrees
+// from its neutral normal, folded when its unit normal opposes the sum of its edge neighbours' (the
+// suites' neighbour test, fae/rules/sound_mesh.hpp). When one is, the animator draws the FAPs that
+// move those faces back together, by the largest common factor that leaves none (docs/movements.md,
+// "Fold guard").
 #include <bitset>
 #include <cstdint>
 #include <span>
@@ -31,14 +33,24 @@ class FoldGuard {
 
   bool empty() const { return faps_.empty(); }
   std::size_t face_count() const { return faps_.size(); }
-  // Whether any of the faces that `active` FAPs move is turned over in the positions `p` (3 floats
-  // a vertex); `moving` gets the active FAPs that move the turned faces.
+  static constexpr double kTiltDegrees = 30;
+  // Whether any of the faces that `active` FAPs move is turned over or folded in the positions `p`
+  // (3 floats a vertex); `moving` gets the active FAPs that move those faces.
   bool turned(std::span<const float> p, const FapMask& active, FapMask& moving) const noexcept;
 
  private:
   std::vector<std::int32_t> corners_;  // 3 vertices a face
   std::vector<float> normals_;         // 3 floats a face: its neutral normal, unnormalised
   std::vector<FapMask> faps_;          // a face's FAPs: those whose rules move one of its vertices
+  std::vector<float> tilt_;            // |n0|^2 cos^2(kTiltDegrees): tilted beyond it when below
+  std::vector<std::int32_t> face_;     // the watched face's index in the mesh
+  // The neighbour test (fae/rules/sound_mesh.hpp) over the whole mesh: each face's corners, its
+  // edge neighbours (compressed rows) and whether the test leaves it out.
+  std::vector<std::int32_t> mesh_corners_;
+  std::vector<std::uint32_t> neighbour_offsets_;
+  std::vector<std::int32_t> neighbours_;
+  std::vector<char> left_out_;
+  bool folded(const float* p, std::int32_t f) const noexcept;
 };
 
 }  // namespace fae

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "fae/mesh/mesh.hpp"
@@ -31,6 +32,14 @@ class SoundMesh {
   const std::vector<std::array<int, 2>>& edges() const { return edges_; }
   // `faces` and their edge neighbours (whose test reads them), sorted, once each.
   std::vector<int> with_neighbours(const std::vector<int>& faces) const;
+  // Face f's edge neighbours, and whether the fold test leaves it out (folded, a fin or a crease
+  // at neutral).
+  std::span<const int> neighbours(int f) const {
+    const std::size_t i = static_cast<std::size_t>(f);
+    return {face_neighbours_.data() + face_offsets_[i],
+            static_cast<std::size_t>(face_offsets_[i + 1] - face_offsets_[i])};
+  }
+  bool left_out(int f) const { return neutral_fold_[static_cast<std::size_t>(f)] != 0; }
 
  private:
   const Mesh& mesh_;
