@@ -152,7 +152,7 @@ void BM_FrameVsNaive(benchmark::State& state) {
   const NaiveKernel naive(m.mesh, set);
   std::vector<float> out(animator.vertex_count() * 3);
   const FapValues frames[2] = {all_faps(0), all_faps(1)};
-  int f = 0;
+  int f = 0, drawn = 0;
   double fae_s = 0, naive_s = 0;
   using clock = std::chrono::steady_clock;
   for (auto _ : state) {
@@ -162,7 +162,7 @@ void BM_FrameVsNaive(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     const auto t1 = clock::now();
-    animator.animate(frames[f], out);
+    drawn += animator.animate(frames[f], out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     const auto t2 = clock::now();
@@ -175,6 +175,7 @@ void BM_FrameVsNaive(benchmark::State& state) {
   state.counters["fae_ms"] = 1e3 * fae_s / n;
   state.counters["naive_ms"] = 1e3 * naive_s / n;
   state.counters["ratio"] = fae_s / naive_s;
+  state.counters["drawn_back"] = static_cast<double>(drawn) / n;  // frames the fold guard drew back
   state.SetLabel(kWeightings[weighting]);
 }
 
@@ -193,6 +194,23 @@ void BM_GuardedFrame(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.counters["drawn_back"] = static_cast<double>(drawn) / static_cast<double>(state.iterations());
+}
+
+// The fold guard's test alone (every face it watches, the neighbour tests where faces tilt) on
+// the posed 5% frame: what a frame the guard leaves as it is pays for it.
+void BM_FoldGuardTest(benchmark::State& state) {
+  const int vertices = static_cast<int>(state.range(0));
+  const FaceModel& m = head(vertices);
+  const Animator animator(m.mesh, rules(vertices, 0));
+  std::vector<float> out(animator.vertex_count() * 3);
+  animator.animate(all_faps(0), out);
+  FapMask active;
+  for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) active.set(static_cast<std::size_t>(n));
+  for (auto _ : state) {
+    FapMask moving;
+    benchmark::DoNotOptimize(animator.fold_guard().turned(out, active, moving));
+  }
+  state.counters["faces"] = static_cast<double>(animator.fold_guard().face_count());
 }
 
 void BM_GenerateRules(benchmark::State& state) {
@@ -221,6 +239,7 @@ BENCHMARK(BM_FrameVsNaive)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GuardedFrame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FoldGuardTest)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GenerateRules)
     ->Apply(sizes)
     ->Unit(benchmark::kMillisecond)

@@ -25,6 +25,22 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
     const Eigen::Vector3d n = (b - a).cross(c - a);
     return n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
   };
+  // Each face's neutral margin for the neighbour test: 90 degrees less the angle between its normal
+  // and the sum of its neighbours'. The test watches the faces whose margin is below
+  // kWatchDegrees (creases: the mouth corners, the lid margins), where a fold by it needs no face
+  // to turn far; elsewhere a fold turns a face past 90 degrees first.
+  std::vector<double> margin(std::size_t(neutral.F.rows()), 180.0);
+  for (Eigen::Index g = 0; g < neutral.F.rows(); ++g) {
+    bool valid = true;
+    for (int k = 0; k < 3; ++k)
+      valid = valid && neutral.F(g, k) >= 0 && static_cast<std::size_t>(neutral.F(g, k)) < nv;
+    if (!valid || sound.left_out(int(g))) continue;
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (int q : sound.neighbours(int(g))) m += unit_normal(q);
+    const double c = m.norm() > 0 ? unit_normal(int(g)).dot(m) / m.norm() : 1.0;
+    margin[std::size_t(g)] = 90.0 - std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+  }
+  auto watched = [&](int g) { return margin[std::size_t(g)] < kWatchDegrees; };
   for (Eigen::Index f = 0; f < neutral.F.rows(); ++f) {
     std::int32_t v[3];
     bool valid = true;
@@ -44,20 +60,14 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
     faps_.push_back(faps);
     // Tilted beyond half the least neutral margin of the neighbour tests its normal enters (its
     // own and its neighbours'), at most kTiltDegrees: then those tests run.
-    double tilt = kTiltDegrees;
-    for (int h : {int(f)}) {
-      auto margin = [&](int g) {  // 90 degrees less the angle between g's normal and its neighbours' sum
-        if (sound.left_out(g)) return 180.0;
-        Eigen::Vector3d m = Eigen::Vector3d::Zero();
-        for (int q : sound.neighbours(g)) m += unit_normal(int(q));
-        const double c = m.norm() > 0 ? unit_normal(g).dot(m) / m.norm() : 1.0;
-        return 90.0 - std::acos(std::clamp(c, -1.0, 1.0)) * 180 / 3.14159265358979323846;
-      };
-      tilt = std::min(tilt, margin(h) / 2);
-      for (int g : sound.neighbours(h)) tilt = std::min(tilt, margin(g) / 2);
-    }
+    // Tilted beyond half the least margin of the watched neighbour tests its normal enters (its
+    // own and its neighbours'): then those tests run; never when none of them is watched.
+    double tilt = 1e9;
+    if (watched(int(f))) tilt = margin[std::size_t(f)] / 2;
+    for (int g : sound.neighbours(int(f)))
+      if (watched(g)) tilt = std::min(tilt, margin[std::size_t(g)] / 2);
     const double cos_tilt = std::cos(std::max(tilt, 1.0) * 3.14159265358979323846 / 180);
-    tilt_.push_back(static_cast<float>(n.squaredNorm() * cos_tilt * cos_tilt));
+    tilt_.push_back(tilt > 90 ? -1.0f : static_cast<float>(n.squaredNorm() * cos_tilt * cos_tilt));
     face_.push_back(static_cast<std::int32_t>(f));
   }
   if (faps_.empty()) return;
@@ -67,7 +77,7 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
       mesh_corners_.push_back(neutral.F(f, k));
       valid = valid && neutral.F(f, k) >= 0 && static_cast<std::size_t>(neutral.F(f, k)) < nv;
     }
-    left_out_.push_back(!valid || sound.left_out(int(f)));
+    left_out_.push_back(!valid || !watched(int(f)));
     for (int g : sound.neighbours(int(f))) neighbours_.push_back(g);
     neighbour_offsets_.push_back(static_cast<std::uint32_t>(neighbours_.size()));
   }

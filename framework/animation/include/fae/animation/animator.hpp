@@ -43,7 +43,7 @@ class Animator {
   // joint limits, lid contact or the guard.
   void pose(const FapValues& adjusted, std::span<float> out) const noexcept;
   const FoldGuard& fold_guard() const { return guard_; }
-  static constexpr int kGuardHalvings = 10;
+  static constexpr int kGuardHalvings = 8;  // t to 1/256
 
  private:
   enum class Pass : std::uint8_t { displace, displace_shared, rotate_each, rotate_shared };

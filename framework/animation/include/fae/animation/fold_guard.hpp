@@ -6,10 +6,12 @@
 // can still turn a face over between them. Each frame, on the posed mesh (the head's turn included),
 // every face that two or more rules (not the head's) move and a FAP of the frame moves is tested:
 // it is turned over when its normal has a negative dot product with its neutral normal (as the
-// suites and the outside check count it), and, when it is tilted more than kTiltDegrees
-// from its neutral normal, folded when its unit normal opposes the sum of its edge neighbours' (the
-// suites' neighbour test, fae/rules/sound_mesh.hpp). When one is, the animator draws the FAPs that
-// move those faces back together, by the largest common factor that leaves none (docs/movements.md,
+// suites and the outside check count it); and where a crease is (a face whose normal is
+// less than kWatchDegrees from square to the sum of its neighbours' at neutral: the mouth corners,
+// the lid margins) and the face tilts by more than half that margin, the crease's faces are tested
+// as the suites' neighbour test tests them (fae/rules/sound_mesh.hpp: folded when a unit normal
+// opposes the sum of its edge neighbours'). When one fails, the animator draws the FAPs that move
+// those faces back together, by the largest common factor that leaves none (docs/movements.md,
 // "Fold guard").
 #include <bitset>
 #include <cstdint>
@@ -33,7 +35,7 @@ class FoldGuard {
 
   bool empty() const { return faps_.empty(); }
   std::size_t face_count() const { return faps_.size(); }
-  static constexpr double kTiltDegrees = 30;
+  static constexpr double kWatchDegrees = 75;  // the neighbour test watches faces of smaller margin
   // Whether any of the faces that `active` FAPs move is turned over or folded in the positions `p`
   // (3 floats a vertex); `moving` gets the active FAPs that move those faces.
   bool turned(std::span<const float> p, const FapMask& active, FapMask& moving) const noexcept;
