@@ -58,8 +58,6 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
     corners_.insert(corners_.end(), v, v + 3);
     for (int k = 0; k < 3; ++k) normals_.push_back(static_cast<float>(n[k]));
     faps_.push_back(faps);
-    // Tilted beyond half the least neutral margin of the neighbour tests its normal enters (its
-    // own and its neighbours'), at most kTiltDegrees: then those tests run.
     // Tilted beyond half the least margin of the watched neighbour tests its normal enters (its
     // own and its neighbours'): then those tests run; never when none of them is watched.
     double tilt = 1e9;
