@@ -165,9 +165,8 @@ int run_decode(const HostOptions& host, const DecodeOptions& o) {
           total);
       if (guarded)
         fmt::print(
-            "fold guard: FAPs sent together would have turned faces over in {} of {} frames (first: frame "
-            "{}); "
-            "drawn back there (docs/movements.md, \"Fold guard\")\n",
+            "fold guard: FAPs sent together would have turned over or folded faces in {} of {} frames "
+            "(first: frame {}); drawn back there (docs/movements.md, \"Fold guard\")\n",
             guarded, frames, first_guarded);
       for (const std::string& line : written) fmt::print("wrote {}\n", line);
     }
