@@ -33,7 +33,6 @@ RigStreamTargets contact_targets(const Rig& rig, const Mesh& neutral, const Rule
   const Animator with_contact(neutral, rules), no_contact(neutral, without, no_eyeballs);
   const std::size_t nv = with_contact.vertex_count();
   std::vector<float> a(3 * nv), b(3 * nv), weights(rig.targets.size());
-  FapValues adjusted{};
   std::vector<Eigen::Quaternionf> local(J);
   std::vector<Eigen::Matrix3d> global(J);
 
@@ -41,8 +40,10 @@ RigStreamTargets contact_targets(const Rig& rig, const Mesh& neutral, const Rule
   std::vector<std::size_t> at;  // the frames
   std::vector<Eigen::VectorXd> rows;
   for (std::size_t f = 0; f < frames; ++f) {
-    with_contact.animate(values[f], a, &adjusted);
-    no_contact.pose(adjusted, b);  // the same values: only the contact differs
+    // The values as the animator ran them, posed as they are (adjusting them again could move
+    // them: joint limits are not idempotent on values the fold guard has scaled).
+    with_contact.pose(values[f], a);
+    no_contact.pose(values[f], b);
     Eigen::VectorXd row = Eigen::VectorXd::Zero(Eigen::Index(3 * m));
     bool any = false;
     for (std::size_t i = 0; i < m; ++i)
@@ -54,7 +55,7 @@ RigStreamTargets contact_targets(const Rig& rig, const Mesh& neutral, const Rule
     if (!any) continue;
     // Skinning turns a rest-pose offset by L = sum of w_j times joint j's rotation (its own and its
     // parents'); the offset that skinning turns into the correction is L^-1 times it.
-    rig.pose(adjusted, weights, local);
+    rig.pose(values[f], weights, local);
     for (std::size_t j = 0; j < J; ++j) {
       const Eigen::Matrix3d R = local[j].cast<double>().normalized().toRotationMatrix();
       global[j] = rig.joints[j].parent >= 0 ? global[std::size_t(rig.joints[j].parent)] * R : R;
