@@ -221,120 +221,117 @@ bool Animator::guard(FapValues& values, std::span<float> out) const noexcept {
 }
 
 void Animator::apply(const Compiled& c, const FapValues& values, float* o, const float* p0) noexcept {
-  {
-    const std::size_t n = c.vertices.size();
-    const std::int32_t* vs = c.vertices.data();
-    switch (c.pass) {
-      case Pass::displace: {
-        const double F = values[static_cast<std::size_t>(c.fap[0])];
-        if (F == 0) break;
+  const std::size_t n = c.vertices.size();
+  const std::int32_t* vs = c.vertices.data();
+  switch (c.pass) {
+    case Pass::displace: {
+      const double F = values[static_cast<std::size_t>(c.fap[0])];
+      if (F == 0) break;
+      int base = 0;
+      double off = 0;
+      locate(c.borders[0], F, base, off);
+      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+      const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n * 3;
+      const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n * 3;
+      const float t = static_cast<float>(off);
+      for (std::size_t i = 0; i < n; ++i) {
+        float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+        q[0] += at[3 * i] + t * sl[3 * i];
+        q[1] += at[3 * i + 1] + t * sl[3 * i + 1];
+        q[2] += at[3 * i + 2] + t * sl[3 * i + 2];
+      }
+      break;
+    }
+    case Pass::displace_shared: {
+      const double F = values[static_cast<std::size_t>(c.fap[0])];
+      if (F == 0) break;
+      int base = 0;
+      double off = 0;
+      locate(c.borders[0], F, base, off);
+      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+      const float f = c.at_border[0][static_cast<std::size_t>(base)] +
+                      float(off) * c.slope[0][static_cast<std::size_t>(k)];
+      if (f == 0) break;
+      const float* sc = c.scale.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+        q[0] += f * sc[3 * i];
+        q[1] += f * sc[3 * i + 1];
+        q[2] += f * sc[3 * i + 2];
+      }
+      break;
+    }
+    case Pass::rotate_each: {
+      const double F = values[static_cast<std::size_t>(c.fap[0])];
+      if (F == 0) break;
+      int base = 0;
+      double off = 0;
+      locate(c.borders[0], F, base, off);
+      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
+      const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n;
+      const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n;
+      const float t = static_cast<float>(off);
+      const Eigen::Vector3f a = c.axis[0];
+      for (std::size_t i = 0; i < n; ++i) {
+        const float angle = at[i] + t * sl[i];
+        if (angle == 0) continue;
+        const Eigen::Matrix3f R = Eigen::AngleAxisf(angle, a).toRotationMatrix();
+        turn_vertex(c, R, o, p0, static_cast<std::size_t>(vs[i]));
+      }
+      break;
+    }
+    case Pass::rotate_shared: {
+      // The fused turns, first rule first: q = q_last ... q_first.
+      Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
+      bool any = false;
+      for (int r = 0; r < c.rules; ++r) {
+        const double F = values[static_cast<std::size_t>(c.fap[r])];
+        if (F == 0) continue;
         int base = 0;
         double off = 0;
-        locate(c.borders[0], F, base, off);
-        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-        const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n * 3;
-        const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n * 3;
-        const float t = static_cast<float>(off);
-        for (std::size_t i = 0; i < n; ++i) {
-          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
-          q[0] += at[3 * i] + t * sl[3 * i];
-          q[1] += at[3 * i + 1] + t * sl[3 * i + 1];
-          q[2] += at[3 * i + 2] + t * sl[3 * i + 2];
-        }
-        break;
+        locate(c.borders[r], F, base, off);
+        const int k = std::min(base, static_cast<int>(c.borders[r].size()) - 2);
+        const float angle = c.at_border[r][static_cast<std::size_t>(base)] +
+                            float(off) * c.slope[r][static_cast<std::size_t>(k)];
+        q = turn(c.axis[r], angle) * q;
+        any = true;
       }
-      case Pass::displace_shared: {
-        const double F = values[static_cast<std::size_t>(c.fap[0])];
-        if (F == 0) break;
-        int base = 0;
-        double off = 0;
-        locate(c.borders[0], F, base, off);
-        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-        const float f = c.at_border[0][static_cast<std::size_t>(base)] +
-                        float(off) * c.slope[0][static_cast<std::size_t>(k)];
-        if (f == 0) break;
-        const float* sc = c.scale.data();
-        for (std::size_t i = 0; i < n; ++i) {
-          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
-          q[0] += f * sc[3 * i];
-          q[1] += f * sc[3 * i + 1];
-          q[2] += f * sc[3 * i + 2];
+      if (!any) break;
+      // A vertex of scale s turns by s times the whole turn theta about its axis u (slerp from
+      // rest), by Rodrigues: R r = r + sin(phi) u x r + (1 - cos(phi)) u x (u x r), phi = s theta,
+      // with sin(phi) = 2 sin(phi/2) cos(phi/2) and 1 - cos(phi) = 2 sin^2(phi/2).
+      const float sin_half = q.vec().norm();
+      const float theta = 2 * std::atan2(sin_half, q.w());
+      const Eigen::Vector3f u = sin_half > 0 ? Eigen::Vector3f(q.vec() / sin_half) : Eigen::Vector3f::UnitX();
+      const float ux = u.x(), uy = u.y(), uz = u.z();
+      const float px = c.pivot.x(), py = c.pivot.y(), pz = c.pivot.z();
+      const bool local = c.stage == RuleStage::local;
+      const float* sc = c.scale.data();
+      // A vertex's a = sin(phi), b = 1 - cos(phi), then its turn about the pivot.
+      auto turn_one = [&](std::size_t i, float a, float b) {
+        const std::size_t v = static_cast<std::size_t>(vs[i]) * 3;
+        float* w = o + v;
+        const float* from = local ? p0 + v : w;
+        const float rx = from[0] - px, ry = from[1] - py, rz = from[2] - pz;
+        const float cx = uy * rz - uz * ry, cy = uz * rx - ux * rz, cz = ux * ry - uy * rx;
+        const float dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
+        w[0] += a * cx + b * dx;
+        w[1] += a * cy + b * dy;
+        w[2] += a * cz + b * dz;
+      };
+      const float a1 = 2 * sin_half * q.w(), b1 = 2 * sin_half * sin_half;  // s = 1: the whole turn
+      for (std::size_t i = 0; i < n; ++i) {
+        const float s = sc[i];
+        if (s == 0) continue;
+        if (s == 1.0f) {
+          turn_one(i, a1, b1);
+          continue;
         }
-        break;
+        float sh = 0, ch = 1;
+        sin_cos(0.5f * s * theta, sh, ch);
+        turn_one(i, 2 * sh * ch, 2 * sh * sh);
       }
-      case Pass::rotate_each: {
-        const double F = values[static_cast<std::size_t>(c.fap[0])];
-        if (F == 0) break;
-        int base = 0;
-        double off = 0;
-        locate(c.borders[0], F, base, off);
-        const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-        const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n;
-        const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n;
-        const float t = static_cast<float>(off);
-        const Eigen::Vector3f a = c.axis[0];
-        for (std::size_t i = 0; i < n; ++i) {
-          const float angle = at[i] + t * sl[i];
-          if (angle == 0) continue;
-          const Eigen::Matrix3f R = Eigen::AngleAxisf(angle, a).toRotationMatrix();
-          turn_vertex(c, R, o, p0, static_cast<std::size_t>(vs[i]));
-        }
-        break;
-      }
-      case Pass::rotate_shared: {
-        // The fused turns, first rule first: q = q_last ... q_first.
-        Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
-        bool any = false;
-        for (int r = 0; r < c.rules; ++r) {
-          const double F = values[static_cast<std::size_t>(c.fap[r])];
-          if (F == 0) continue;
-          int base = 0;
-          double off = 0;
-          locate(c.borders[r], F, base, off);
-          const int k = std::min(base, static_cast<int>(c.borders[r].size()) - 2);
-          const float angle = c.at_border[r][static_cast<std::size_t>(base)] +
-                              float(off) * c.slope[r][static_cast<std::size_t>(k)];
-          q = turn(c.axis[r], angle) * q;
-          any = true;
-        }
-        if (!any) break;
-        // A vertex of scale s turns by s times the whole turn theta about its axis u (slerp from
-        // rest), by Rodrigues: R r = r + sin(phi) u x r + (1 - cos(phi)) u x (u x r), phi = s theta,
-        // with sin(phi) = 2 sin(phi/2) cos(phi/2) and 1 - cos(phi) = 2 sin^2(phi/2).
-        const float sin_half = q.vec().norm();
-        const float theta = 2 * std::atan2(sin_half, q.w());
-        const Eigen::Vector3f u =
-            sin_half > 0 ? Eigen::Vector3f(q.vec() / sin_half) : Eigen::Vector3f::UnitX();
-        const float ux = u.x(), uy = u.y(), uz = u.z();
-        const float px = c.pivot.x(), py = c.pivot.y(), pz = c.pivot.z();
-        const bool local = c.stage == RuleStage::local;
-        const float* sc = c.scale.data();
-        // A vertex's a = sin(phi), b = 1 - cos(phi), then its turn about the pivot.
-        auto turn_one = [&](std::size_t i, float a, float b) {
-          const std::size_t v = static_cast<std::size_t>(vs[i]) * 3;
-          float* w = o + v;
-          const float* from = local ? p0 + v : w;
-          const float rx = from[0] - px, ry = from[1] - py, rz = from[2] - pz;
-          const float cx = uy * rz - uz * ry, cy = uz * rx - ux * rz, cz = ux * ry - uy * rx;
-          const float dx = uy * cz - uz * cy, dy = uz * cx - ux * cz, dz = ux * cy - uy * cx;
-          w[0] += a * cx + b * dx;
-          w[1] += a * cy + b * dy;
-          w[2] += a * cz + b * dz;
-        };
-        const float a1 = 2 * sin_half * q.w(), b1 = 2 * sin_half * sin_half;  // s = 1: the whole turn
-        for (std::size_t i = 0; i < n; ++i) {
-          const float s = sc[i];
-          if (s == 0) continue;
-          if (s == 1.0f) {
-            turn_one(i, a1, b1);
-            continue;
-          }
-          float sh = 0, ch = 1;
-          sin_cos(0.5f * s * theta, sh, ch);
-          turn_one(i, 2 * sh * ch, 2 * sh * sh);
-        }
-        break;
-      }
+      break;
     }
   }
 }

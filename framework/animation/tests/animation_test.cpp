@@ -76,22 +76,29 @@ TEST(Animator, MatchesTheReferenceOnRandomFrames) {
   }
 }
 
+// A flat n x n grid in z = 0, unit spacing, vertex j * n + i at (i, j), two faces a square
+// facing +z.
+Mesh flat_grid(int n) {
+  Mesh grid;
+  grid.V.resize(n * n, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) grid.V.row(j * n + i) << i, j, 0;
+  grid.F.resize(2 * (n - 1) * (n - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      grid.F.row(f++) << a, a + 1, a + n + 1;
+      grid.F.row(f++) << a, a + n + 1, a + n;
+    }
+  return grid;
+}
+
 // A flat 3 x 3 grid, unit spacing; a rule moves the centre vertex along +x at one unit per
 // FAP unit. Held outside [-0.95, 0.95], it does there what it did at the limit; within, what it
 // did before.
 TEST(HoldOutside, KeepsTheEffectAtTheLimit) {
-  Mesh grid;
-  grid.V.resize(9, 3);
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) grid.V.row(j * 3 + i) << i, j, 0;
-  grid.F.resize(8, 3);
-  int f = 0;
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      const int a = j * 3 + i;
-      grid.F.row(f++) << a, a + 1, a + 4;
-      grid.F.row(f++) << a, a + 4, a + 3;
-    }
+  const Mesh grid = flat_grid(3);
   Rule r;
   r.fap = 3;
   r.borders = {-10, 0, 10};
@@ -462,18 +469,7 @@ TEST(EyeballContact, TheCentreFollowsTheThrust) {
 // that leaves no face turned (1 / 1.8, to 2^-kGuardHalvings); a frame that turns nothing it leaves
 // as it is.
 TEST(FoldGuard, DrawsFapsSentTogetherBackUntilNoFaceIsTurned) {
-  Mesh grid;
-  grid.V.resize(25, 3);
-  for (int j = 0; j < 5; ++j)
-    for (int i = 0; i < 5; ++i) grid.V.row(j * 5 + i) << i, j, 0;
-  grid.F.resize(32, 3);
-  int f = 0;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) {
-      const int a = j * 5 + i;
-      grid.F.row(f++) << a, a + 1, a + 6;
-      grid.F.row(f++) << a, a + 6, a + 5;
-    }
+  const Mesh grid = flat_grid(5);
   RuleSet rules;
   rules.vertex_count = 25;
   for (int fap : {31, 37}) {
