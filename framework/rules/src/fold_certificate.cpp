@@ -158,7 +158,11 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& fac
         const double mid = 0.5 * (good + bad);
         (folds_at(mid) ? bad : good) = mid;
       }
-      end = good;
+      // Short of the boundary by more than the bisection's last step and a thousandth of the
+      // value: a rule held there is posed by the animator in float, whose rounding must not land
+      // on the side that folds.
+      end = good - side * std::max(std::abs(bad - good), 1e-3 * std::abs(good));
+      if (end * side < 0) end = 0;
       (side > 0 ? range.face_high : range.face_low) = -1;
       (side > 0 ? range.neighbour_high : range.neighbour_low) = true;
       break;
