@@ -28,7 +28,9 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
   // Each face's neutral margin for the neighbour test: 90 degrees less the angle between its normal
   // and the sum of its neighbours'. The test watches the faces whose margin is below
   // kWatchDegrees (creases: the mouth corners, the lid margins), where a fold by it needs no face
-  // to turn far; elsewhere a fold turns a face past 90 degrees first.
+  // to turn far; elsewhere a fold by it needs a face to turn about 90 degrees from its neighbours
+  // (not quite: three neighbours turned apart can sum against a face that has turned less), so
+  // those tests run once a face tilts past kTiltDegrees.
   std::vector<double> margin(std::size_t(neutral.F.rows()), 180.0);
   for (Eigen::Index g = 0; g < neutral.F.rows(); ++g) {
     bool valid = true;
@@ -59,13 +61,13 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
     for (int k = 0; k < 3; ++k) normals_.push_back(static_cast<float>(n[k]));
     faps_.push_back(faps);
     // Tilted beyond half the least margin of the watched neighbour tests its normal enters (its
-    // own and its neighbours'): then those tests run; never when none of them is watched.
-    double tilt = 1e9;
+    // own and its neighbours'), or beyond kTiltDegrees: then those tests run.
+    double tilt = kTiltDegrees;
     if (watched(int(f))) tilt = margin[std::size_t(f)] / 2;
     for (int g : sound.neighbours(int(f)))
       if (watched(g)) tilt = std::min(tilt, margin[std::size_t(g)] / 2);
     const double cos_tilt = std::cos(std::max(tilt, 1.0) * 3.14159265358979323846 / 180);
-    tilt_.push_back(tilt > 90 ? -1.0f : static_cast<float>(n.squaredNorm() * cos_tilt * cos_tilt));
+    tilt_.push_back(static_cast<float>(n.squaredNorm() * cos_tilt * cos_tilt));
     face_.push_back(static_cast<std::int32_t>(f));
   }
   if (faps_.empty()) return;
@@ -75,7 +77,7 @@ FoldGuard::FoldGuard(const Mesh& neutral, const std::vector<Rule>& rules) {
       mesh_corners_.push_back(neutral.F(f, k));
       valid = valid && neutral.F(f, k) >= 0 && static_cast<std::size_t>(neutral.F(f, k)) < nv;
     }
-    left_out_.push_back(!valid || !watched(int(f)));
+    left_out_.push_back(!valid || sound.left_out(int(f)));
     for (int g : sound.neighbours(int(f))) neighbours_.push_back(g);
     neighbour_offsets_.push_back(static_cast<std::uint32_t>(neighbours_.size()));
   }

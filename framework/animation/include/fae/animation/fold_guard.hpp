@@ -8,11 +8,11 @@
 // it is turned over when its normal has a negative dot product with its neutral normal (as the
 // suites and the outside check count it); and where a crease is (a face whose normal is
 // less than kWatchDegrees from square to the sum of its neighbours' at neutral: the mouth corners,
-// the lid margins) and the face tilts by more than half that margin, the crease's faces are tested
-// as the suites' neighbour test tests them (fae/rules/sound_mesh.hpp: folded when a unit normal
-// opposes the sum of its edge neighbours'). When one fails, the animator draws the FAPs that move
-// those faces back together, by the largest common factor that leaves none (docs/movements.md,
-// "Fold guard").
+// the lid margins) and the face tilts by more than half that margin, or anywhere when it tilts by
+// more than kTiltDegrees, the face and its neighbours are tested as the suites' neighbour test tests them
+// (fae/rules/sound_mesh.hpp: folded when a unit normal opposes the sum of its edge neighbours'). When one
+// fails, the animator draws the FAPs that move those faces back together, by the largest common factor that
+// leaves none (docs/movements.md, "Fold guard").
 #include <bitset>
 #include <cstdint>
 #include <span>
@@ -36,6 +36,7 @@ class FoldGuard {
   bool empty() const { return faps_.empty(); }
   std::size_t face_count() const { return faps_.size(); }
   static constexpr double kWatchDegrees = 75;  // the neighbour test watches faces of smaller margin
+  static constexpr double kTiltDegrees = 60;   // and every face tilted further than this
   // Whether any of the faces that `active` FAPs move is turned over or folded in the positions `p`
   // (3 floats a vertex); `moving` gets the active FAPs that move those faces.
   bool turned(std::span<const float> p, const FapMask& active, FapMask& moving) const noexcept;
@@ -44,7 +45,7 @@ class FoldGuard {
   std::vector<std::int32_t> corners_;  // 3 vertices a face
   std::vector<float> normals_;         // 3 floats a face: its neutral normal, unnormalised
   std::vector<FapMask> faps_;          // a face's FAPs: those whose rules move one of its vertices
-  std::vector<float> tilt_;            // |n0|^2 cos^2(kTiltDegrees): tilted beyond it when below
+  std::vector<float> tilt_;            // |n0|^2 cos^2(its trigger tilt): tilted beyond it when below
   std::vector<std::int32_t> face_;     // the watched face's index in the mesh
   // The neighbour test (fae/rules/sound_mesh.hpp) over the whole mesh: each face's corners, its
   // edge neighbours (compressed rows) and whether the test leaves it out.
