@@ -46,6 +46,19 @@ const Built& head(bool lip_contact = true) {
   return without;
 }
 
+// builtin:10000 with every option at its default.
+const Built& fine_head() {
+  static const Built built = [] {
+    Diagnostics diag;
+    auto model = load_model_source("builtin:10000", diag);
+    EXPECT_TRUE(model) << model.error().message;
+    auto rules = generate_rules(*model, build_plugins(), RuleOptions{}, diag);
+    EXPECT_TRUE(rules) << rules.error().message;
+    return Built{std::move(*model), std::move(*rules)};
+  }();
+  return built;
+}
+
 Eigen::Vector3d at(const std::vector<float>& p, int v) {
   return {p[std::size_t(v) * 3], p[std::size_t(v) * 3 + 1], p[std::size_t(v) * 3 + 2]};
 }
@@ -391,29 +404,30 @@ double lid_depth(const FaceModel& model, const std::vector<float>& p) {
   return worst;
 }
 
-// Expression 2 (sadness) at full intensity, as the built-in tables give it, takes the upper lids
-// into the eyeballs on builtin:2000 with the rules alone; eyeball contact puts them back on the
-// balls, the skin elsewhere untouched.
+// A frame of vreng-anger.fap (frame 17: the brows lowered and squeezed, the lips pressed) takes
+// the upper lids into the eyeballs on builtin:10000 with the rules alone; eyeball contact puts
+// them back on the balls, the skin elsewhere untouched.
 TEST(EyeballContact, PutsLidsTakenIntoTheBallBackOnIt) {
-  const Built& b = head();
+  const Built& b = fine_head();
   FapValues values{};
-  for (auto [n, v] : std::initializer_list<std::pair<int, double>>{{5, 110},
-                                                                   {12, -260},
-                                                                   {13, -260},
-                                                                   {18, 140},
-                                                                   {19, 300},
-                                                                   {20, 300},
-                                                                   {31, 260},
-                                                                   {32, 260},
-                                                                   {33, 40},
-                                                                   {34, 40},
-                                                                   {35, -160},
-                                                                   {36, -160},
-                                                                   {37, 90},
-                                                                   {38, 90},
-                                                                   {52, 80},
-                                                                   {59, -260},
-                                                                   {60, -260}})
+  for (auto [n, v] : std::initializer_list<std::pair<int, double>>{{31, -144},
+                                                                   {32, -162},
+                                                                   {33, -234},
+                                                                   {34, -269},
+                                                                   {35, -72},
+                                                                   {36, -108},
+                                                                   {37, 80},
+                                                                   {38, 45},
+                                                                   {51, 35},
+                                                                   {52, 88},
+                                                                   {53, -46},
+                                                                   {54, -34},
+                                                                   {55, 35},
+                                                                   {56, 35},
+                                                                   {57, 106},
+                                                                   {58, 124},
+                                                                   {59, 88},
+                                                                   {60, 53}})
     values[std::size_t(n)] = v;
   b.rules.joints.apply(values);
   b.rules.lid_contact.apply(values);

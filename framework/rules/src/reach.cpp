@@ -117,25 +117,64 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
                                       n0.dot(E1.cross(D2))};
         const double A = area + wk[0] * g[0] + wk[1] * g[1] + wk[2] * g[2], target = margin * area;
         if (A >= target - kTolerance * area) continue;  // met, to well above rounding
-        // The least raise (in the sum of squares) of the vertices that help, that meets the
-        // face: each raised in proportion to its g.
+        // The least raise (in the sum of squares) of the vertices that help, that meets the face:
+        // each raised in proportion to its g, but none above the face's highest weight (the
+        // vertex that pushes): a raise past it would push the skin beyond in turn, and the
+        // weights would ratchet up to 1 across the whole region. A helper the cap stops is held
+        // there and the rest raised further. Raising every helper to the highest weight meets a
+        // translated face (its vertices then move alike, and the others can only help less).
         // A face no raise can meet (a vertex it needs may not move) is left as it is: raising the
         // others would only move the fold.
-        double gg = 0, most = A;
+        const double cap = std::max({wk[0], wk[1], wk[2]});
+        std::array<double, 3> to = wk;
+        std::array<bool, 3> free{};
+        double most = A;
+        bool blocked = false;
         for (int k = 0; k < 3; ++k) {
           const auto ku = static_cast<std::size_t>(k);
-          if (g[ku] > 0 && wk[ku] < 1 && may_move(v[ku])) gg += g[ku] * g[ku], most += (1 - wk[ku]) * g[ku];
+          if (!(g[ku] > 0 && wk[ku] < cap - kTolerance)) continue;
+          free[ku] = may_move(v[ku]);
+          blocked = blocked || !free[ku];
+          if (free[ku]) most += (cap - wk[ku]) * g[ku];
         }
-        if (!(gg > 0) || most < target) {
+        if (most < target - kTolerance * area) {
           ++unmet;
+          if (blocked) continue;
+          // Short even with every helper at the cap (a turn, whose vertices move unlike): as
+          // near as the cap allows, and again once the vertex that pushes is raised.
+          for (int k = 0; k < 3; ++k)
+            if (record && free[static_cast<std::size_t>(k)]) demand.emplace_back(v[k], std::min(1.0, cap));
           continue;
         }
-        const double t = (target - A) / gg;
-        for (int k = 0; k < 3; ++k) {
-          const auto ku = static_cast<std::size_t>(k);
-          if (record && g[ku] > 0 && wk[ku] < 1 && may_move(v[ku]))
-            demand.emplace_back(v[ku], std::min(1.0, wk[ku] + t * g[ku]));
+        double need = target - A;
+        for (int round = 0; round < 4 && need > 0; ++round) {
+          double gg = 0;
+          for (int k = 0; k < 3; ++k)
+            if (free[static_cast<std::size_t>(k)])
+              gg += g[static_cast<std::size_t>(k)] * g[static_cast<std::size_t>(k)];
+          if (!(gg > 0)) break;
+          const double t = need / gg;
+          bool capped = false;
+          for (int k = 0; k < 3; ++k) {
+            const auto ku = static_cast<std::size_t>(k);
+            if (free[ku] && to[ku] + t * g[ku] > cap - kTolerance) {
+              need -= (cap - to[ku]) * g[ku];
+              to[ku] = cap;
+              free[ku] = false;
+              capped = true;
+            }
+          }
+          if (capped) continue;
+          for (int k = 0; k < 3; ++k)
+            if (free[static_cast<std::size_t>(k)])
+              to[static_cast<std::size_t>(k)] += t * g[static_cast<std::size_t>(k)];
+          need = 0;
         }
+        if (record)
+          for (int k = 0; k < 3; ++k) {
+            const auto ku = static_cast<std::size_t>(k);
+            if (to[ku] > wk[ku]) demand.emplace_back(v[ku], std::min(1.0, to[ku]));
+          }
       }
     }
     return unmet;

@@ -7,6 +7,7 @@
 #include "test_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "fae/rules/fold_certificate.hpp"
@@ -71,6 +72,48 @@ TEST(Reach, MakesATranslationFoldFreeOverItsRange) {
   // Behind it (it stretches there) nothing was added beyond the neighbours.
   for (int x = 0; x <= 8; ++x)
     EXPECT_EQ(std::find(domain.begin(), domain.end(), 10 * 21 + x), domain.end()) << "x " << x;
+}
+
+// Pushed both ways on a jittered grid, where a face's least raise can overshoot the vertex that
+// pushes it: no vertex is raised above every one of its neighbours (the weight that pushes it
+// caps it), so the weights do not ratchet up to 1 across the region, and the fall-off ahead stays
+// within a few times its least length; every face keeps its margin at both ends.
+TEST(Reach, NoVertexIsRaisedAboveTheWeightThatPushesIt) {
+  const Mesh m = grid(40, 0.35, 7);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 20 * 41 + 20;
+  std::vector<int> domain{centre};
+  for (int v : adjacency.of(centre)) domain.push_back(v);
+  std::vector<float> w(domain.size(), 0.0f);
+  w[0] = 1;
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  std::array<ReachEnd, 2> ends;
+  ends[0].displacement = Eigen::Vector3d(0.08, 0.03, 0);
+  ends[1].displacement = -ends[0].displacement;
+  const Eigen::Vector3d p0 = m.V.row(centre).transpose();
+  const ReachRegion region{blocked, {}, p0, 10.0};
+  const ReachReport report = ReachMesh(m).reach(ends, region, ReachOptions{}, domain, w);
+  EXPECT_EQ(report.unmet, 0);
+  std::vector<double> weight(static_cast<std::size_t>(m.V.rows()), 0.0);
+  for (std::size_t i = 0; i < domain.size(); ++i) weight[static_cast<std::size_t>(domain[i])] = w[i];
+  const double least = ends[0].displacement.norm() / (1 - ReachOptions{}.margin);
+  for (std::size_t i = 1; i < domain.size(); ++i) {
+    const int v = domain[i];
+    double most = 0;
+    for (int q : adjacency.of(v)) most = std::max(most, weight[static_cast<std::size_t>(q)]);
+    EXPECT_LE(w[i], most + 1e-6) << "vertex " << v;
+    const double d = (m.V.row(v).transpose() - p0).norm();
+    if (d > 4 * least) {
+      EXPECT_EQ(w[i], 0.0f) << "vertex " << v << " at " << d;
+    }
+  }
+  const FoldCertifier certifier(m);
+  FoldOptions area;
+  area.neighbour_samples = 0;
+  const CertifiedRange c =
+      certifier.certify(translation(domain, w, ends[0].displacement / 100), -100, 100, area);
+  EXPECT_LE(c.low, -100 + 1e-6);
+  EXPECT_GE(c.high, 100 - 1e-6);
 }
 
 // A vertex the region does not allow is not raised, and the face that needed it is reported.
