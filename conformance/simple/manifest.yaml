@@ -39,7 +39,6 @@ cases:
   - id: working_range_sweep
     check: sweep
     what: every FAP alone across its working range keeps the face sound
-    known_open: "issue 12: on the built-in heads the brow's squeeze alone folds a face by the neighbour test between its certificate's samples (squeeze_r_eyebrow at -239 with raised_cosine on builtin:2000, which only the fold guard keeps sound, and a FAP alone inside its working range must be sound by its rule), and the tongue tip's shift strains past 4 (shift_tongue_tip at 687); fae conformance lists each"
     working_range: 1
     steps: 17
     strain: 4.0
@@ -48,7 +47,6 @@ cases:
 
   - id: full_range_sweep
     check: sweep
-    known_open: "issue 12: as working_range_sweep (beyond the working range the fold guard may draw a FAP back where its rule held at its certificate's end would fold: raise_b_midlip past 1593 on builtin:10000; the lines say where); fae conformance lists each"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|

@@ -80,7 +80,7 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
     if ((mesh_.V.row(v).transpose() - region.centre).norm() > region.radius) return false;
     return !std::binary_search(region.excluded.begin(), region.excluded.end(), v);
   };
-  const double margin = options.margin;
+  const double margin = options.margin, strain = options.strain;
   int stamp = 0;
   std::vector<int> frontier, faces;
   for (std::size_t i = 0; i < domain.size(); ++i)
@@ -113,6 +113,24 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
       const Eigen::Vector3d E1 = P[1] - P[0], E2 = P[2] - P[0];
       for (const ReachEnd& e : ends) {
         const Eigen::Vector3d D0 = e.effect(P[0]), D1 = e.effect(P[1]), D2 = e.effect(P[2]);
+        // Stretch: an edge whose ends' weights differ by dw moves its ends apart by dw |D| at
+        // most (a translation; a turn about as much), so dw <= strain |E| / |D| keeps it within
+        // 1 + strain of its length whichever way the skin is pulled. The lower end is raised to
+        // meet it, never above the higher.
+        if (strain > 0)
+          for (int k = 0; k < 3; ++k) {
+            const auto a = static_cast<std::size_t>(k), b = static_cast<std::size_t>((k + 1) % 3);
+            const std::size_t hi = wk[a] >= wk[b] ? a : b, lo = hi == a ? b : a;
+            const double reach = std::max(e.effect(P[a]).norm(), e.effect(P[b]).norm());
+            if (!(reach > 0)) continue;
+            const double floor = wk[hi] - strain * (P[a] - P[b]).norm() / reach;
+            if (wk[lo] >= floor - kTolerance) continue;
+            if (!may_move(v[lo])) {
+              ++unmet;
+              continue;
+            }
+            if (record) demand.emplace_back(v[lo], floor);
+          }
         const std::array<double, 3> g{-n0.dot(E1.cross(D0) + D0.cross(E2)), n0.dot(D1.cross(E2)),
                                       n0.dot(E1.cross(D2))};
         const double A = area + wk[0] * g[0] + wk[1] * g[1] + wk[2] * g[2], target = margin * area;

@@ -157,6 +157,7 @@ Expected<std::string> rule_cache_key(const FaceModel& model, const Registry& reg
   }
   h.value(options.reach);
   h.value(options.reach_margin);
+  h.value(options.reach_strain);
   h.value(options.lip_contact);
   h.value(options.lid_contact);
   // The plugins rules are made by, and FAE's own code.

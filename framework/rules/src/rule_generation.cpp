@@ -308,6 +308,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     const ReachRegion region{on_body, excluded, fp, max_reach_es(n) * fapu->es0};
     ReachOptions ro;
     ro.margin = options.reach_margin;
+    ro.strain = options.reach_strain;
     set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
   };
   for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {

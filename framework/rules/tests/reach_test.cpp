@@ -116,6 +116,42 @@ TEST(Reach, NoVertexIsRaisedAboveTheWeightThatPushesIt) {
   EXPECT_GE(c.high, 100 - 1e-6);
 }
 
+// With a strain limit the skin behind the motion is carried too: no edge's ends differ in weight
+// by more than strain x its length / the travel, so none stretches past 1 + strain of its length
+// (pulled 0.3 on a grid of 0.05 cells, the limit 2: the fall-off behind grows to 3 cells).
+TEST(Reach, AStrainLimitCarriesTheSkinBehind) {
+  const Mesh m = grid(20);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 10 * 21 + 10;
+  std::vector<int> domain{centre};
+  std::vector<float> w{1.0f};
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  ReachEnd end;
+  end.displacement = Eigen::Vector3d(0.3, 0, 0);
+  const ReachRegion region{blocked, {}, m.V.row(centre).transpose(), 10.0};
+  ReachOptions options;
+  options.strain = 2;
+  const ReachReport report =
+      ReachMesh(m).reach(std::span<const ReachEnd>(&end, 1), region, options, domain, w);
+  EXPECT_EQ(report.unmet, 0);
+  std::vector<double> weight(static_cast<std::size_t>(m.V.rows()), 0.0);
+  for (std::size_t i = 0; i < domain.size(); ++i) weight[static_cast<std::size_t>(domain[i])] = w[i];
+  MatrixX3d posed = m.V;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    posed.row(v) += weight[static_cast<std::size_t>(v)] * end.displacement.transpose();
+  double worst = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      worst = std::max(worst, (posed.row(a) - posed.row(b)).norm() / (m.V.row(a) - m.V.row(b)).norm() - 1);
+    }
+  EXPECT_LE(worst, 2 + 1e-5);
+  EXPECT_GT(worst, 1.5);  // the limit is what holds it, not a wider fall-off than it needs
+  // Behind the point (it stretches there) the weight falls by at most 2 x 0.05 / 0.3 a cell.
+  EXPECT_GE(weight[10 * 21 + 9], 2.0 / 3 - 1e-5);
+  EXPECT_GE(weight[10 * 21 + 8], 1.0 / 3 - 1e-5);
+}
+
 // A vertex the region does not allow is not raised, and the face that needed it is reported.
 TEST(Reach, LeavesWhatItMayNotMoveAndSaysSo) {
   const Mesh m = grid(8);

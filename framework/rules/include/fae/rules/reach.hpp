@@ -16,6 +16,9 @@
 // round from the vertices raised last, until no face falls short. So a fall-off grows with the
 // travel (a linear fall-off of length L folds at travel L: it becomes at least travel / (1 -
 // margin) long), and the fall-off across the motion, which only shears, is the weighting's own.
+// No vertex is raised above the face's highest weight (the vertex that pushes it). With a strain
+// limit s, each edge's lower end is also raised to w_high - s |E| / |D| where below it, so that no
+// edge stretches past 1 + s of its length there (the skin behind the motion).
 // Vertices outside the domain are raised too, and join it, where they may move: not on a rigid
 // part, within the FAP's region, not across a hard contour (the other lip, the other lid).
 #include <Eigen/Core>
@@ -55,6 +58,7 @@ struct ReachRegion {
 
 struct ReachOptions {
   double margin = 0.5;  // the fraction of its area a face keeps at a working-range end
+  double strain = 0;    // an edge stretches by at most this fraction of its length there; 0: any
   int max_rounds = 100000;
 };
 
