@@ -39,6 +39,7 @@ cases:
   - id: working_range_sweep
     check: sweep
     what: every FAP alone across its working range keeps the face sound
+    known_open: "issue 12: passes on builtin:2000, builtin:10000 and quad with each weighting; on quad calibrated to extreme the lower lip raised alone (raise_b_lip_rm at 930, raise_b_lip_lm_o/rm_o from 793) meets the upper lip, where lip contact's correction folds a face (the rule alone is sound there) and the fold guard draws the FAP back, which the sweep counts against a FAP alone; fae conformance --profile calibration lists each"
     working_range: 1
     steps: 17
     strain: 4.0
@@ -47,6 +48,7 @@ cases:
 
   - id: full_range_sweep
     check: sweep
+    known_open: "issue 12: as working_range_sweep (quad calibrated to extreme: the lower lip raised alone into the upper, lip contact folding a face, drawn back by the fold guard); the three built-in heads pass with each weighting"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|
