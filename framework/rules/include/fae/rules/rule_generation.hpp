@@ -29,7 +29,8 @@ struct RuleOptions {
   // weighting's weights as they are.
   bool reach = true;
   double reach_margin = 0.2;  // the fraction of its area a face keeps there (the certificate's margin)
-  double reach_strain = 2.0;  // and the most an edge stretches there, a fraction of its length (0: any)
+  double reach_strain = 0;    // and the most an edge stretches there, a fraction of its length (0: any;
+                              // off by default: docs/weighting.md, "Reach")
   bool lip_contact = true;    // the lips meet but do not cross (fae/rules/lip_contact.hpp)
   bool lid_contact = true;    // an eye's lids meet but do not cross (fae/rules/lid_contact.hpp)
 };
