@@ -84,17 +84,16 @@ inline void Animator::turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, f
   }
 }
 
-void Animator::locate(const std::vector<float>& b, double F, int& base, double& offset) noexcept {
+Animator::Place Animator::locate(const std::vector<float>& b, double F) noexcept {
   const int K = static_cast<int>(b.size()) - 1;
-  if (F <= b[0]) {
-    base = 0;
-  } else if (F >= b[static_cast<std::size_t>(K)]) {
+  int base = 0;
+  if (F >= b[static_cast<std::size_t>(K)]) {
     base = K;
-  } else {
+  } else if (F > b[0]) {
     base = static_cast<int>(std::upper_bound(b.begin(), b.end(), static_cast<float>(F)) - b.begin()) - 1;
     base = std::clamp(base, 0, K - 1);
   }
-  offset = F - b[static_cast<std::size_t>(base)];
+  return {base, std::min(base, K - 1), static_cast<float>(F - b[static_cast<std::size_t>(base)])};
 }
 
 Animator::Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOptions& options) {
@@ -227,13 +226,10 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
     case Pass::displace: {
       const double F = values[static_cast<std::size_t>(c.fap[0])];
       if (F == 0) break;
-      int base = 0;
-      double off = 0;
-      locate(c.borders[0], F, base, off);
-      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-      const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n * 3;
-      const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n * 3;
-      const float t = static_cast<float>(off);
+      const Place p = locate(c.borders[0], F);
+      const float* at = c.at_border[0].data() + static_cast<std::size_t>(p.at) * n * 3;
+      const float* sl = c.slope[0].data() + static_cast<std::size_t>(p.slope) * n * 3;
+      const float t = p.offset;
       for (std::size_t i = 0; i < n; ++i) {
         float* q = o + static_cast<std::size_t>(vs[i]) * 3;
         q[0] += at[3 * i] + t * sl[3 * i];
@@ -245,12 +241,9 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
     case Pass::displace_shared: {
       const double F = values[static_cast<std::size_t>(c.fap[0])];
       if (F == 0) break;
-      int base = 0;
-      double off = 0;
-      locate(c.borders[0], F, base, off);
-      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-      const float f = c.at_border[0][static_cast<std::size_t>(base)] +
-                      float(off) * c.slope[0][static_cast<std::size_t>(k)];
+      const Place p = locate(c.borders[0], F);
+      const float f = c.at_border[0][static_cast<std::size_t>(p.at)] +
+                      p.offset * c.slope[0][static_cast<std::size_t>(p.slope)];
       if (f == 0) break;
       const float* sc = c.scale.data();
       for (std::size_t i = 0; i < n; ++i) {
@@ -264,13 +257,10 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
     case Pass::rotate_each: {
       const double F = values[static_cast<std::size_t>(c.fap[0])];
       if (F == 0) break;
-      int base = 0;
-      double off = 0;
-      locate(c.borders[0], F, base, off);
-      const int k = std::min(base, static_cast<int>(c.borders[0].size()) - 2);
-      const float* at = c.at_border[0].data() + static_cast<std::size_t>(base) * n;
-      const float* sl = c.slope[0].data() + static_cast<std::size_t>(k) * n;
-      const float t = static_cast<float>(off);
+      const Place p = locate(c.borders[0], F);
+      const float* at = c.at_border[0].data() + static_cast<std::size_t>(p.at) * n;
+      const float* sl = c.slope[0].data() + static_cast<std::size_t>(p.slope) * n;
+      const float t = p.offset;
       const Eigen::Vector3f a = c.axis[0];
       for (std::size_t i = 0; i < n; ++i) {
         const float angle = at[i] + t * sl[i];
@@ -287,12 +277,9 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
       for (int r = 0; r < c.rules; ++r) {
         const double F = values[static_cast<std::size_t>(c.fap[r])];
         if (F == 0) continue;
-        int base = 0;
-        double off = 0;
-        locate(c.borders[r], F, base, off);
-        const int k = std::min(base, static_cast<int>(c.borders[r].size()) - 2);
-        const float angle = c.at_border[r][static_cast<std::size_t>(base)] +
-                            float(off) * c.slope[r][static_cast<std::size_t>(k)];
+        const Place p = locate(c.borders[r], F);
+        const float angle = c.at_border[r][static_cast<std::size_t>(p.at)] +
+                            p.offset * c.slope[r][static_cast<std::size_t>(p.slope)];
         q = turn(c.axis[r], angle) * q;
         any = true;
       }

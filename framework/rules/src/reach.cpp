@@ -117,11 +117,12 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
         // most (a translation; a turn about as much), so dw <= strain |E| / |D| keeps it within
         // 1 + strain of its length whichever way the skin is pulled. The lower end is raised to
         // meet it, never above the higher.
-        if (strain > 0)
+        if (strain > 0) {
+          const std::array<double, 3> moved{D0.norm(), D1.norm(), D2.norm()};
           for (int k = 0; k < 3; ++k) {
             const auto a = static_cast<std::size_t>(k), b = static_cast<std::size_t>((k + 1) % 3);
             const std::size_t hi = wk[a] >= wk[b] ? a : b, lo = hi == a ? b : a;
-            const double reach = std::max(e.effect(P[a]).norm(), e.effect(P[b]).norm());
+            const double reach = std::max(moved[a], moved[b]);
             if (!(reach > 0)) continue;
             const double floor = wk[hi] - strain * (P[a] - P[b]).norm() / reach;
             if (wk[lo] >= floor - kTolerance) continue;
@@ -131,6 +132,7 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
             }
             if (record) demand.emplace_back(v[lo], floor);
           }
+        }
         const std::array<double, 3> g{-n0.dot(E1.cross(D0) + D0.cross(E2)), n0.dot(D1.cross(E2)),
                                       n0.dot(E1.cross(D2))};
         const double A = area + wk[0] * g[0] + wk[1] * g[1] + wk[2] * g[2], target = margin * area;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "fae/rules/fold_certificate.hpp"
@@ -29,6 +30,15 @@ Rule translation(const std::vector<int>& domain, const std::vector<float>& w, co
   return r;
 }
 
+// A domain of vertex `centre` at weight 1 and its neighbours at 0.
+std::pair<std::vector<int>, std::vector<float>> point_and_ring(const VertexAdjacency& adjacency, int centre) {
+  std::vector<int> domain{centre};
+  for (int v : adjacency.of(centre)) domain.push_back(v);
+  std::vector<float> w(domain.size(), 0.0f);
+  w[0] = 1;
+  return {domain, w};
+}
+
 // A point in the middle of a 20 x 20 grid pushed along +x by 0.3 (six cells) at value 100, its
 // weight falling to 0 within one cell: the face ahead of it folds at 1/6 of the way. After the
 // reach every face keeps 0.2 of its area at the end: the fall-off ahead grows to at least
@@ -38,10 +48,7 @@ TEST(Reach, MakesATranslationFoldFreeOverItsRange) {
   const Mesh m = grid(20);
   const VertexAdjacency adjacency = vertex_adjacency(m);
   const int centre = 10 * 21 + 10;
-  std::vector<int> domain{centre};
-  for (int v : adjacency.of(centre)) domain.push_back(v);
-  std::vector<float> w(domain.size(), 0.0f);
-  w[0] = 1;
+  auto [domain, w] = point_and_ring(adjacency, centre);
   const std::vector<float> before = w;
   const Eigen::Vector3d step(0.003, 0, 0);
   const FoldCertifier certifier(m);
@@ -82,10 +89,7 @@ TEST(Reach, NoVertexIsRaisedAboveTheWeightThatPushesIt) {
   const Mesh m = grid(40, 0.35, 7);
   const VertexAdjacency adjacency = vertex_adjacency(m);
   const int centre = 20 * 41 + 20;
-  std::vector<int> domain{centre};
-  for (int v : adjacency.of(centre)) domain.push_back(v);
-  std::vector<float> w(domain.size(), 0.0f);
-  w[0] = 1;
+  auto [domain, w] = point_and_ring(adjacency, centre);
   std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
   std::array<ReachEnd, 2> ends;
   ends[0].displacement = Eigen::Vector3d(0.08, 0.03, 0);
@@ -121,7 +125,6 @@ TEST(Reach, NoVertexIsRaisedAboveTheWeightThatPushesIt) {
 // (pulled 0.3 on a grid of 0.05 cells, the limit 2: the fall-off behind grows to 3 cells).
 TEST(Reach, AStrainLimitCarriesTheSkinBehind) {
   const Mesh m = grid(20);
-  const VertexAdjacency adjacency = vertex_adjacency(m);
   const int centre = 10 * 21 + 10;
   std::vector<int> domain{centre};
   std::vector<float> w{1.0f};

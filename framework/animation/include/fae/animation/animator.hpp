@@ -63,7 +63,14 @@ class Animator {
     Eigen::Vector3f axis[3] = {Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX()};
     Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
   };
-  static void locate(const std::vector<float>& borders, double value, int& interval, double& offset) noexcept;
+  // Where value F lies on a rule's borders: the border at or below it (`at`, the last when beyond),
+  // the interval whose slope runs on from there (`slope`: the last interval beyond the last border)
+  // and F's distance from that border.
+  struct Place {
+    int at = 0, slope = 0;
+    float offset = 0;
+  };
+  static Place locate(const std::vector<float>& borders, double value) noexcept;
   static void apply(const Compiled& c, const FapValues& values, float* out, const float* neutral) noexcept;
   bool guard(FapValues& values, std::span<float> out) const noexcept;
   static void turn_vertex(const Compiled& c, const Eigen::Matrix3f& R, float* out, const float* neutral,
