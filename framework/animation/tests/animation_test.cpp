@@ -46,11 +46,11 @@ const Built& head(bool lip_contact = true) {
   return without;
 }
 
-// builtin:10000 with every option at its default.
-const Built& fine_head() {
+// The quad head with every option at its default.
+const Built& quad_head() {
   static const Built built = [] {
     Diagnostics diag;
-    auto model = load_model_source("builtin:10000", diag);
+    auto model = load_model_source("quad", diag);
     EXPECT_TRUE(model) << model.error().message;
     auto rules = generate_rules(*model, build_plugins(), RuleOptions{}, diag);
     EXPECT_TRUE(rules) << rules.error().message;
@@ -404,27 +404,28 @@ double lid_depth(const FaceModel& model, const std::vector<float>& p) {
   return worst;
 }
 
-// A frame of vreng-anger.fap (frame 17: the brows lowered and squeezed, the lips pressed) takes
-// the upper lids into the eyeballs on builtin:10000 with the rules alone; eyeball contact puts
-// them back on the balls, the skin elsewhere untouched.
+// A frame of vreng-anger.fap (frame 20: the brows lowered and squeezed, the lips pressed) takes
+// the upper lids into the eyeballs on the quad head with the rules alone (1.2% of a radius deep);
+// eyeball contact puts them back on the balls, the skin elsewhere untouched. (On builtin:10000 no
+// corpus frame does since its lowered brows move straight, docs/movements.md.)
 TEST(EyeballContact, PutsLidsTakenIntoTheBallBackOnIt) {
-  const Built& b = fine_head();
+  const Built& b = quad_head();
   FapValues values{};
-  for (auto [n, v] : std::initializer_list<std::pair<int, double>>{{31, -144},
+  for (auto [n, v] : std::initializer_list<std::pair<int, double>>{{31, -136},
                                                                    {32, -162},
-                                                                   {33, -234},
+                                                                   {33, -221},
                                                                    {34, -269},
                                                                    {35, -72},
                                                                    {36, -108},
-                                                                   {37, 80},
+                                                                   {37, 76},
                                                                    {38, 45},
                                                                    {51, 35},
                                                                    {52, 88},
-                                                                   {53, -46},
+                                                                   {53, -57},
                                                                    {54, -34},
                                                                    {55, 35},
                                                                    {56, 35},
-                                                                   {57, 106},
+                                                                   {57, 71},
                                                                    {58, 124},
                                                                    {59, 88},
                                                                    {60, 53}})

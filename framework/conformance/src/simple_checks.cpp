@@ -413,6 +413,7 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
       Eigen::Vector3d axis = Eigen::Vector3d::Zero();
       axis[info.axis()] = info.sign();
       double worst = 0, worst_off = 0, worst_surface = 0;
+      bool any_straight = false;
       std::string contact;
       // Over the working range, the values the rules are exact at (the part their certificate
       // covers: the working_range_exact case reports the rest); else fractions of the default range.
@@ -429,8 +430,13 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
         // Outputs are float32: an error within 4 ulp of the point's coordinates is rounding.
         const double ulp = 4 * std::numeric_limits<float>::epsilon() * at(out, fp).cwiseAbs().maxCoeff();
         worst = std::max(worst, std::max(0.0, std::abs(d.dot(axis) - v * unit) - ulp) / unit);
-        if (mv == "translate_axis") worst_off = std::max(worst_off, (d - d.dot(axis) * axis).norm() / unit);
-        if (mv == "translate_surface" && d.norm() > 0) {
+        // A translate_surface side that heads toward an eye moves straight, as translate_axis does.
+        const bool straight = mv == "translate_axis" || (mv == "translate_surface" &&
+                                                         heads_toward_eye(S.model, mesh.V.row(fp).transpose(),
+                                                                          info.axis(), v * info.sign()));
+        any_straight = any_straight || straight;
+        if (straight) worst_off = std::max(worst_off, (d - d.dot(axis) * axis).norm() / unit);
+        if (mv == "translate_surface" && !straight && d.norm() > 0) {
           // The surface is known to the mesh's resolution: the allowance is the larger of
           // surface_tolerance x the move and surface_edge_fraction x the mean edge at the point.
           const double allowed = std::max(surf_tol * d.norm(), surf_edge * edge_at(S, fp));
@@ -460,7 +466,7 @@ Expected<void> Runner::translation(const ConformanceCase& c) {
         fig = exact_figure(S, n);
       }
       fig += fmt::format("; along the axis off by {:.2e} FAPU", worst);
-      if (mv == "translate_axis") fig += fmt::format(", across it {:.2e} FAPU", worst_off);
+      if (any_straight) fig += fmt::format(", across it {:.2e} FAPU", worst_off);
       if (mv == "translate_surface")
         fig += fmt::format(", off the surface {:.2f} of the allowance", worst_surface);
       if (!contact.empty()) fig += "; " + contact;

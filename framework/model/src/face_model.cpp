@@ -87,6 +87,17 @@ double body_radius(const Mesh& mesh, const RigidPart& body) {
   return d[d.size() / 2];
 }
 
+bool heads_toward_eye(const FaceModel& model, const Eigen::Vector3d& point, int axis, double direction) {
+  for (const RigidPart& b : model.rigid_parts) {
+    if (b.name != "eye_l" && b.name != "eye_r") continue;
+    const double r = body_radius(model.mesh, b);
+    if (r > 0 && (point - b.pivot).head<2>().norm() < kNearEye * r &&
+        (b.pivot[axis] - point[axis]) * direction > 0)
+      return true;
+  }
+  return false;
+}
+
 const RigidPart* FaceModel::rigid_part(const std::string& name) const {
   for (const auto& r : rigid_parts)
     if (r.name == name) return &r;

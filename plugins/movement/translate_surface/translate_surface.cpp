@@ -14,9 +14,11 @@
 //   every vertex moves by its weight times that: w_i d(F). The feature point slides on the
 //   surface; the skin around it moves parallel to it, as a translation does, so that a weight
 //   field that keeps a translation from folding (fae/rules/reach.hpp) keeps this one too; skin
-//   over an eyeball is brought forward onto it where the move would take it in (below).
+//   over an eyeball is brought forward onto it where the move would take it in (below); the values
+//   that take the point toward an eye (fae::heads_toward_eye) move it straight, z unchanged.
 // Tabulated; stage local.
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -278,17 +280,7 @@ Expected<Rule> make_rule(const MovementInput& in) {
   const double base = profile.at(0);
   std::vector<double> weight(n);
   for (std::size_t i = 0; i < n; ++i) weight[i] = double(in.weights[i]);
-  auto dz = [&](double F) { return profile.z.empty() ? 0.0 : profile.at(point_rate * F) - base; };
-  auto interval_error = [&](double a, double b) {
-    const double za = dz(a), zb = dz(b);
-    double worst = 0;
-    for (double s : kErrorSamples)
-      worst = std::max(worst, std::abs(za + s * (zb - za) - dz(a + s * (b - a))));
-    return worst;
-  };
-  const std::vector<double> borders = tabulation_borders(*tab, *unit, interval_error);
-
-  // Skin over an eyeball slides on it: a vertex within 2.5 ball radii of a ball's centre that the
+  // Skin over an eyeball slides on it: a vertex within kNearEye (2.5) ball radii of a ball's centre that the
   // move would take nearer the centre than min(radius, its neutral distance) (and in front of it) is
   // brought forward in z onto that sphere, its x and y as the move has them (the skin of the lids,
   // which a brow carries, passes over the ball, not into it).
@@ -305,9 +297,28 @@ Expected<Rule> make_rule(const MovementInput& in) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t b = 0; b < balls.size(); ++b) {
       const double d = (mesh.V.row(in.domain[i]).transpose() - balls[b].centre).norm();
-      if (d < 2.5 * balls[b].radius)
+      if (d < kNearEye * balls[b].radius)
         ball_of[i] = static_cast<int>(b), clearance[i] = std::min(balls[b].radius, d);
     }
+
+  // A side of the path that heads toward an eye moves straight (fae::heads_toward_eye): there the
+  // skin comes down over the lid and bunches in front of it; the surface beyond is the orbit's
+  // wall, which it does not follow into the socket (a brow lowered 300 ENS dived 19 mm into it on
+  // the built-in head, and folded the lid's skin).
+  const std::array<bool, 2> straight{heads_toward_eye(in.model, in.feature_point, axis, -point_rate),
+                                     heads_toward_eye(in.model, in.feature_point, axis, point_rate)};
+  auto dz = [&](double F) {
+    if (profile.z.empty() || F == 0 || straight[F > 0 ? 1 : 0]) return 0.0;
+    return profile.at(point_rate * F) - base;
+  };
+  auto interval_error = [&](double a, double b) {
+    const double za = dz(a), zb = dz(b);
+    double worst = 0;
+    for (double s : kErrorSamples)
+      worst = std::max(worst, std::abs(za + s * (zb - za) - dz(a + s * (b - a))));
+    return worst;
+  };
+  const std::vector<double> borders = tabulation_borders(*tab, *unit, interval_error);
 
   Rule rule = start_rule(in, RuleKind::displacement, RuleStage::local);
   tabulate(rule, borders, n, [&](double F, std::vector<double>& out) {

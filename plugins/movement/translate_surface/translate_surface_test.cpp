@@ -48,34 +48,45 @@ TEST(TranslateSurface, FeaturePointMovesByExactlyTheValue) {
 
 // Raising a brow by 300 ENS (about 14 mm on the head) moves it back over the forehead: it stays
 // within 0.6 mm of the neutral skin where translate_axis ends 4 mm or more in front of it (the
-// cheeks, flatter: 0.5 mm at 400 MNS), and at least twice as close as translate_axis.
+// cheeks, flatter: 0.5 mm at 400 MNS; a squeeze toward the midline, over the flat of the brow's
+// inner end: 0.2 mm at 300 ES), and at least twice as close as translate_axis. The values
+// that take a point toward an eye (a brow lowered, a squeeze outward, a cheek lifted) move it
+// straight instead: exactly as translate_axis does.
 TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
   const FaceModel& m = head();
   auto axis_plugin = make(builtin_descriptor_translate_axis());
   struct Check {
     int fap;
     std::vector<double> values;
-    double axis_leaves;  // translate_axis is at least this far off at the largest |F|
+    double axis_leaves;  // translate_axis is at least this far off at the largest |F| it slides at
   };
   const Check checks[] = {{31, {-300, -150, 150, 300}, 4.0}, {32, {-300, 150, 300}, 4.0},
                           {33, {-200, 100, 300}, 4.0},       {34, {-200, 100, 300}, 4.0},
                           {35, {-300, 150, 300}, 4.0},       {36, {-300, 300}, 4.0},
-                          {37, {-300, -150, 150, 300}, 4.0}, {38, {-300, 150}, 4.0},
+                          {37, {-300, -150, 150, 300}, 0.2}, {38, {-300, 150}, 0.2},
                           {41, {100, 200, 400}, 0.5},        {42, {100, 200, 400}, 0.5}};
+  int straight_sides = 0;
   for (const Check& k : checks) {
     SCOPED_TRACE("FAP " + std::to_string(k.fap));
     const Case c = head_case(k.fap);
     auto surface = plugin()->generate(c.input());
     auto straight = axis_plugin->generate(c.input());
     ASSERT_TRUE(surface && straight);
-    const int fv = m.vertex_of(fap_info(k.fap).feature_point);
+    const FapInfo& info = fap_info(k.fap);
+    const int fv = m.vertex_of(info.feature_point);
+    const Eigen::Vector3d p = m.mesh.V.row(fv).transpose();
     const Rule s1 = restricted(*surface, {fv}), a1 = restricted(*straight, {fv});
     double widest = 0, axis_off = 0, surface_off = 0;
     for (double F : k.values) {
-      const double ds =
-          distance_to_surface(m.mesh, applied(s1, F, m.mesh.V).row(fv).transpose(), skin_faces());
-      const double da =
-          distance_to_surface(m.mesh, applied(a1, F, m.mesh.V).row(fv).transpose(), skin_faces());
+      const Eigen::Vector3d on_surface = applied(s1, F, m.mesh.V).row(fv).transpose(),
+                            on_axis = applied(a1, F, m.mesh.V).row(fv).transpose();
+      if (heads_toward_eye(m, p, info.axis(), F * info.sign())) {
+        ++straight_sides;
+        EXPECT_LT((on_surface - on_axis).norm(), 1e-9) << "F = " << F << " moves straight";
+        continue;
+      }
+      const double ds = distance_to_surface(m.mesh, on_surface, skin_faces());
+      const double da = distance_to_surface(m.mesh, on_axis, skin_faces());
       EXPECT_LT(ds, 0.6) << "F = " << F << " (translate_axis: " << da << ")";
       if (std::abs(F) >= widest) {
         widest = std::abs(F);
@@ -86,6 +97,41 @@ TEST(TranslateSurface, FeaturePointSlidesOverTheSkull) {
     EXPECT_GT(axis_off, k.axis_leaves);
     EXPECT_LT(surface_off, 0.5 * axis_off);  // at least twice as close as the straight move
   }
+  EXPECT_GE(straight_sides, 8);  // the brows' lowering at least
+}
+
+// Which way is toward an eye: a point beside and above the left eye heads toward it going down
+// and outward (toward the ball's centre), not going up or toward the midline; a point far from
+// both eyes heads toward neither; a head without eyeballs has none to head toward.
+TEST(TranslateSurface, HeadsTowardEyeOnlyNearAnEyeAndTowardItsCentre) {
+  const FaceModel& m = head();
+  const RigidPart* eye = m.rigid_part("eye_l");
+  ASSERT_NE(eye, nullptr);
+  const double r = body_radius(m.mesh, *eye);
+  const double side = eye->pivot.x() > 0 ? 1 : -1;  // the left eye's side of the midline
+  const Eigen::Vector3d above = eye->pivot + Eigen::Vector3d(-side * 0.8 * r, 1.2 * r, r);
+  EXPECT_TRUE(heads_toward_eye(m, above, 1, -1));      // down
+  EXPECT_FALSE(heads_toward_eye(m, above, 1, +1));     // up
+  EXPECT_TRUE(heads_toward_eye(m, above, 0, side));    // outward, toward the ball's centre
+  EXPECT_FALSE(heads_toward_eye(m, above, 0, -side));  // toward the midline
+  const Eigen::Vector3d far = eye->pivot + Eigen::Vector3d(0, 3 * r, 0);
+  EXPECT_FALSE(heads_toward_eye(m, far, 1, -1));
+  FaceModel no_eyes = m;
+  no_eyes.rigid_parts.clear();
+  EXPECT_FALSE(heads_toward_eye(no_eyes, above, 1, -1));
+}
+
+// Lowered 300 ENS, the inner brow does not follow the orbit's wall into the socket: its z stays.
+TEST(TranslateSurface, ALoweredBrowDoesNotDiveIntoTheSocket) {
+  const FaceModel& m = head();
+  const Case c = head_case(31);
+  auto surface = plugin()->generate(c.input());
+  ASSERT_TRUE(surface) << surface.error().message;
+  const int fv = m.vertex_of(fap_info(31).feature_point);
+  const Rule s1 = restricted(*surface, {fv});
+  for (double F : {-100.0, -200.0, -300.0})
+    EXPECT_EQ(applied(s1, F, m.mesh.V)(fv, 2), m.mesh.V(fv, 2)) << "F = " << F;
+  EXPECT_LT(applied(s1, 300, m.mesh.V)(fv, 2), m.mesh.V(fv, 2) - 4);  // raised, it slides back
 }
 
 // The skin around the feature point moves parallel to it: each vertex by its weight times the

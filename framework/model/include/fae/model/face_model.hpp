@@ -86,4 +86,11 @@ struct FaceModel {
   std::vector<int> part_vertices(const std::vector<std::string>& part_names) const;
 };
 
+// Whether a point moved along `axis` (0: x, 1: y) toward `direction`'s sign heads toward an eye: it
+// lies within kNearEye ball radii of an eyeball's centre (the rigid parts eye_l and eye_r, their
+// pivots) in x and y, and the move brings it nearer that centre along the axis. Where it does,
+// translate_surface moves the skin straight rather than over the orbit (docs/movements.md).
+inline constexpr double kNearEye = 2.5;
+bool heads_toward_eye(const FaceModel& model, const Eigen::Vector3d& point, int axis, double direction);
+
 }  // namespace fae
