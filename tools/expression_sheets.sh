@@ -4,7 +4,8 @@
 # the heads given (default: builtin:10000 and quad). Each face is one frame of a .fap written
 # here, decoded by `fae decode` and labelled and joined by ffmpeg (drawtext needs a font:
 # DejaVu Sans, Debian's fonts-dejavu-core). Each picture is cropped to the face (the middle 56%
-# across, 60% down from 14% below the top) with its label under it.
+# across, 60% down from 14% below the top) with its label under it; each sheet is reduced to 192
+# colours (an ffmpeg palette, no dithering).
 # Usage: tools/expression_sheets.sh FAE_EXE OUT_DIR [HEAD...]
 set -euo pipefail
 fae=$1 out=$2
@@ -47,7 +48,7 @@ sheet() {  # sheet NAME COLUMNS LABELS... : frames of $tmp/d/frames joined, labe
     layout+="$((k % columns * 300))_$((k / columns * 352))|"
   done
   for ((k = 0; k < n; ++k)); do filter+="[l$k]"; done
-  filter+="xstack=inputs=$n:layout=${layout%|}"
+  filter+="xstack=inputs=$n:layout=${layout%|},split[s1][s2];[s1]palettegen=max_colors=192[p];[s2][p]paletteuse=dither=none"
   ffmpeg -loglevel error -y "${inputs[@]}" -filter_complex "$filter" -frames:v 1 "$out/$name.png"
 }
 
