@@ -17,6 +17,7 @@
 #include "fae/rules/rule.hpp"
 #include "fae/rules/rule_generation.hpp"
 #include "fae/rules/sound_mesh.hpp"
+#include "grid.hpp"
 
 namespace fae {
 namespace {
@@ -90,22 +91,8 @@ TEST(Animator, MatchesTheReferenceOnRandomFrames) {
 }
 
 // A flat n x n grid in z = 0, unit spacing, vertex j * n + i at (i, j), two faces a square
-// facing +z.
-Mesh flat_grid(int n) {
-  Mesh grid;
-  grid.V.resize(n * n, 3);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) grid.V.row(j * n + i) << i, j, 0;
-  grid.F.resize(2 * (n - 1) * (n - 1), 3);
-  int f = 0;
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i;
-      grid.F.row(f++) << a, a + 1, a + n + 1;
-      grid.F.row(f++) << a, a + n + 1, a + n;
-    }
-  return grid;
-}
+// facing +z (fae/testing's grid).
+Mesh flat_grid(int n) { return testing::grid(n - 1, n - 1); }
 
 // A flat 3 x 3 grid, unit spacing; a rule moves the centre vertex along +x at one unit per
 // FAP unit. Held outside [-0.95, 0.95], it does there what it did at the limit; within, what it

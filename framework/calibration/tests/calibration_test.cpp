@@ -19,6 +19,7 @@
 #include "fae/core/registry.hpp"
 #include "fae/model/head.hpp"
 #include "fae/model/quad_head.hpp"
+#include "grid.hpp"
 #include "testing.hpp"
 
 namespace fae {
@@ -562,22 +563,8 @@ TEST(Calibration, UntangleUndoesFacesTurnedOver) {
 
 namespace {
 
-// An n x n grid of unit squares in the plane z = 0, two faces each.
-Mesh grid(int n) {
-  Mesh m;
-  m.V.resize(n * n, 3);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) m.V.row(j * n + i) << i, j, 0;
-  m.F.resize(2 * (n - 1) * (n - 1), 3);
-  int f = 0;
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const int a = j * n + i;
-      m.F.row(f++) << a, a + 1, a + n + 1;
-      m.F.row(f++) << a, a + n + 1, a + n;
-    }
-  return m;
-}
+// n x n vertices at unit spacing in the plane z = 0, two faces a square (fae/testing's grid).
+Mesh grid(int n) { return testing::grid(n - 1, n - 1); }
 
 // Doubled areas of the faces of `after`, measured along their normals in `before`.
 std::vector<double> facing_areas(const Mesh& before, const MatrixX3d& after) {

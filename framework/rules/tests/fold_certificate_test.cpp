@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_grid.hpp"
+#include "grid.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -104,7 +104,7 @@ TEST(FoldCertificate, FirstCrossingIsTheFirstRoot) {
 TEST(FoldCertificate, LinearFalloffFoldsWhereValueTimesSlopeReachesOneMinusMargin) {
   // Weights fall from 1 at x = 0 to 0 at x = 1; the rule moves along +x by F * 0.01 * w. A face's
   // area ratio is 1 - 0.01 F (the slope is -1), so the margin 0.2 is reached at F = 80.
-  const Mesh m = grid(8, 0, 1);
+  const Mesh m = grid(8, 1, 0, 1);
   Rule r;
   r.borders = {-1, 0, 1};
   for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
@@ -122,7 +122,7 @@ TEST(FoldCertificate, LinearFalloffFoldsWhereValueTimesSlopeReachesOneMinusMargi
 }
 
 TEST(FoldCertificate, PiecewiseRulesAgreeWithTheDirectMeasurement) {
-  const Mesh m = grid(10, 0.3, 2);
+  const Mesh m = grid(10, 1, 0.3, 2);
   const FoldCertifier certifier(m);
   int limited = 0;  // sides that end inside the search: the cases that test the root
   for (unsigned seed = 0; seed < 6; ++seed) {
@@ -148,7 +148,7 @@ TEST(FoldCertificate, PiecewiseRulesAgreeWithTheDirectMeasurement) {
 }
 
 TEST(FoldCertificate, ARigidTurnNeverFoldsAndABendingOneIsFoundWhereItFolds) {
-  const Mesh m = grid(8, 0.2, 3);
+  const Mesh m = grid(8, 1, 0.2, 3);
   Rule r;
   r.kind = RuleKind::rotation;
   r.axis = {0, 1, 0};

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_grid.hpp"
+#include "grid.hpp"
 
 #include <algorithm>
 #include <array>
@@ -86,7 +86,7 @@ TEST(Reach, MakesATranslationFoldFreeOverItsRange) {
 // caps it), so the weights do not ratchet up to 1 across the region, and the fall-off ahead stays
 // within a few times its least length; every face keeps its margin at both ends.
 TEST(Reach, NoVertexIsRaisedAboveTheWeightThatPushesIt) {
-  const Mesh m = grid(40, 0.35, 7);
+  const Mesh m = grid(40, 1, 0.35, 7);
   const VertexAdjacency adjacency = vertex_adjacency(m);
   const int centre = 20 * 41 + 20;
   auto [domain, w] = point_and_ring(adjacency, centre);
