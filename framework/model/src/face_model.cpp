@@ -87,14 +87,20 @@ double body_radius(const Mesh& mesh, const RigidPart& body) {
   return d[d.size() / 2];
 }
 
-bool heads_toward_eye(const FaceModel& model, const Eigen::Vector3d& point, int axis, double direction) {
-  for (const RigidPart& b : model.rigid_parts) {
-    if (b.name != "eye_l" && b.name != "eye_r") continue;
-    const double r = body_radius(model.mesh, b);
-    if (r > 0 && (point - b.pivot).head<2>().norm() < kNearEye * r &&
-        (b.pivot[axis] - point[axis]) * direction > 0)
+std::vector<Eyeball> eyeballs(const FaceModel& model) {
+  std::vector<Eyeball> out;
+  for (const RigidPart& b : model.rigid_parts)
+    if (b.name == "eye_l" || b.name == "eye_r")
+      if (const double r = body_radius(model.mesh, b); r > 0) out.push_back({b.pivot, r});
+  return out;
+}
+
+bool heads_toward_eye(std::span<const Eyeball> balls, const Eigen::Vector3d& point, int axis,
+                      double direction) {
+  for (const Eyeball& b : balls)
+    if ((point - b.centre).head<2>().norm() < kNearEye * b.radius &&
+        (b.centre[axis] - point[axis]) * direction > 0)
       return true;
-  }
   return false;
 }
 

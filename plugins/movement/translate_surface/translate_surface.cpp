@@ -280,18 +280,11 @@ Expected<Rule> make_rule(const MovementInput& in) {
   const double base = profile.at(0);
   std::vector<double> weight(n);
   for (std::size_t i = 0; i < n; ++i) weight[i] = double(in.weights[i]);
-  // Skin over an eyeball slides on it: a vertex within kNearEye (2.5) ball radii of a ball's centre that the
-  // move would take nearer the centre than min(radius, its neutral distance) (and in front of it) is
-  // brought forward in z onto that sphere, its x and y as the move has them (the skin of the lids,
-  // which a brow carries, passes over the ball, not into it).
-  struct Ball {
-    Eigen::Vector3d centre;
-    double radius;
-  };
-  std::vector<Ball> balls;
-  for (const RigidPart& b : in.model.rigid_parts)
-    if ((b.name == "eye_l" || b.name == "eye_r") && !b.vertices.empty())
-      if (const double r = body_radius(mesh, b); r > 0) balls.push_back({b.pivot, r});
+  // Skin over an eyeball slides on it: a vertex within kNearEye (2.5) ball radii of a ball's centre
+  // that the move would take nearer the centre than min(radius, its neutral distance) (and in front
+  // of it) is brought forward in z onto that sphere, its x and y as the move has them (the skin of
+  // the lids, which a brow carries, passes over the ball, not into it).
+  const std::vector<Eyeball> balls = eyeballs(in.model);
   std::vector<int> ball_of(n, -1);
   std::vector<double> clearance(n, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -305,8 +298,8 @@ Expected<Rule> make_rule(const MovementInput& in) {
   // skin comes down over the lid and bunches in front of it; the surface beyond is the orbit's
   // wall, which it does not follow into the socket (a brow lowered 300 ENS dived 19 mm into it on
   // the built-in head, and folded the lid's skin).
-  const std::array<bool, 2> straight{heads_toward_eye(in.model, in.feature_point, axis, -point_rate),
-                                     heads_toward_eye(in.model, in.feature_point, axis, point_rate)};
+  const std::array<bool, 2> straight{heads_toward_eye(balls, in.feature_point, axis, -point_rate),
+                                     heads_toward_eye(balls, in.feature_point, axis, point_rate)};
   auto dz = [&](double F) {
     if (profile.z.empty() || F == 0 || straight[F > 0 ? 1 : 0]) return 0.0;
     return profile.at(point_rate * F) - base;
@@ -328,7 +321,7 @@ Expected<Rule> make_rule(const MovementInput& in) {
       out[3 * i + 1] = axis == 1 ? weight[i] * along : 0.0;
       out[3 * i + 2] = weight[i] * z;
       if (ball_of[i] < 0) continue;
-      const Ball& b = balls[static_cast<std::size_t>(ball_of[i])];
+      const Eyeball& b = balls[static_cast<std::size_t>(ball_of[i])];
       const Eigen::Vector3d p =
           mesh.V.row(in.domain[i]).transpose() + Eigen::Vector3d(out[3 * i], out[3 * i + 1], out[3 * i + 2]);
       const Eigen::Vector3d r = p - b.centre;

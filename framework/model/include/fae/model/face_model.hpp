@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -86,11 +87,24 @@ struct FaceModel {
   std::vector<int> part_vertices(const std::vector<std::string>& part_names) const;
 };
 
+// The model's eyeballs: the rigid parts eye_l and eye_r that have vertices, each its pivot and
+// body_radius() (those of radius 0 left out).
+struct Eyeball {
+  Eigen::Vector3d centre;
+  double radius;
+};
+std::vector<Eyeball> eyeballs(const FaceModel& model);
+
 // Whether a point moved along `axis` (0: x, 1: y) toward `direction`'s sign heads toward an eye: it
-// lies within kNearEye ball radii of an eyeball's centre (the rigid parts eye_l and eye_r, their
-// pivots) in x and y, and the move brings it nearer that centre along the axis. Where it does,
-// translate_surface moves the skin straight rather than over the orbit (docs/movements.md).
+// lies within kNearEye ball radii of an eyeball's centre in x and y, and the move brings it nearer
+// that centre along the axis. Where it does, translate_surface moves the skin straight rather than
+// over the orbit (docs/movements.md).
 inline constexpr double kNearEye = 2.5;
-bool heads_toward_eye(const FaceModel& model, const Eigen::Vector3d& point, int axis, double direction);
+bool heads_toward_eye(std::span<const Eyeball> balls, const Eigen::Vector3d& point, int axis,
+                      double direction);
+inline bool heads_toward_eye(const FaceModel& model, const Eigen::Vector3d& point, int axis,
+                             double direction) {
+  return heads_toward_eye(eyeballs(model), point, axis, direction);
+}
 
 }  // namespace fae
