@@ -85,7 +85,9 @@ cases:
 
   - id: expressions_and_visemes_full
     check: high_level_full
-    what: each expression (1..6) and each viseme (1..14) alone at intensity 63 keeps the face sound
+    what: each expression (1..6) and each viseme (1..14) alone at intensity 63 keeps the face sound; each viseme's values are delivered (the least fraction of each kind is reported)
+    viseme_delivered: 0.95           # the least fraction of a viseme's value the rules run with (after the joint
+                                     # limits and the fold guard); the expressions' is reported (docs/decode.md)
     strain: 4.0
     lips_tolerance: 0.02
     eyelid_tolerance: 0.01

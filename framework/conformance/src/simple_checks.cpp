@@ -818,25 +818,41 @@ Expected<void> Runner::viseme_blend(const ConformanceCase& c) {
 }
 
 // Each expression (1..6) and each viseme (1..14) alone at full intensity keeps the face sound.
+// The line also gives the least fraction of a sent value the rules ran with (after the joint
+// limits, the lid contact and the fold guard), and fails when `<what>_delivered` is given and
+// some face delivers less.
 Expected<void> Runner::high_level_full(const ConformanceCase& c) {
   const HighLevelTables& t = builtin_high_level_tables();
   return each_subject([&](const Subject& S) -> Expected<void> {
     std::vector<float> out(S.neutral.size());
     auto check = [&](const char* what, int count, const std::function<void(FapFrame&, int)>& set) {
+      const double wanted = c.number(fmt::format("{}_delivered", what), 0);
       std::string failed, guarded;
+      double least = 1;
+      int least_face = 0, least_fap = 0;
       for (int k = 1; k <= count; ++k) {
         FapFrame f;
         set(f, k);
         FapDecoder decoder(t, {});
-        FapValues values{};
+        FapValues values{}, adjusted{};
         decoder.push(f, values);
-        if (S.animator->animate(values, out)) guarded += fmt::format("{}{}", guarded.empty() ? "" : ", ", k);
+        if (S.animator->animate(values, out, &adjusted))
+          guarded += fmt::format("{}{}", guarded.empty() ? "" : ", ", k);
+        for (int n = 3; n <= kFapCount; ++n)
+          if (values[n] != 0 && adjusted[n] / values[n] < least)
+            least = adjusted[n] / values[n], least_face = k, least_fap = n;
         const Soundness q = soundness(S, out, values);
         if (!sound(q, c))
           failed += fmt::format("{}{} {}: {}", failed.empty() ? "" : "; ", what, k, describe(q));
       }
-      line(c, fmt::format("{} {} 1..{} at 63", S.label(), what, count), failed.empty(),
-           (failed.empty() ? std::string("every one sound") : failed) +
+      const bool delivered = least >= wanted;
+      const std::string figure =
+          least_face
+              ? fmt::format("; least delivered {:.2f} of a value ({} {}, {}){}", least, what, least_face,
+                            fap_info(least_fap).name, delivered ? "" : fmt::format(", below {:.2f}", wanted))
+              : std::string("; every value delivered");
+      line(c, fmt::format("{} {} 1..{} at 63", S.label(), what, count), failed.empty() && delivered,
+           (failed.empty() ? std::string("every one sound") : failed) + figure +
                (guarded.empty() ? std::string()
                                 : fmt::format("; the fold guard drew back {} {}", what, guarded)));
     };
