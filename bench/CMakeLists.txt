@@ -14,7 +14,7 @@ function(fae_add_bench name)
 endfunction()
 
 fae_add_bench(rbf_bench LIBS fae::calibration PLUGINS)
-fae_add_bench(weighting_bench LIBS fae::model fae_plugin_fae_bounds fae_plugin_raised_cosine fae_plugin_geodesic)
+fae_add_bench(weighting_bench LIBS fae::model fae_plugin_fae_bounds fae_plugin_raised_cosine fae_plugin_geodesic fae_plugin_biharmonic)
 fae_add_bench(sinks_bench LIBS fae::sinks fae::model)
 fae_add_bench(animation_bench LIBS fae::animation PLUGINS)
 fae_add_bench(calibration_bench LIBS fae::calibration PLUGINS)

@@ -24,7 +24,7 @@ namespace {
 
 using namespace fae;
 
-const char* const kWeightings[] = {"fae_bounds", "raised_cosine", "geodesic"};
+const char* const kWeightings[] = {"fae_bounds", "raised_cosine", "geodesic", "biharmonic"};
 
 const Registry& registry() { return build_plugins(); }
 
@@ -228,7 +228,7 @@ void BM_GenerateRules(benchmark::State& state) {
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
-  for (int w = 0; w < 3; ++w)
+  for (int w = 0; w < 4; ++w)
     for (int v : {1000, 10000, 100000, 1000000}) b->Args({v, w});
 }
 

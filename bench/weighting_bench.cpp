@@ -17,6 +17,7 @@ namespace fae {
 const PluginDescriptor& builtin_descriptor_fae_bounds();
 const PluginDescriptor& builtin_descriptor_raised_cosine();
 const PluginDescriptor& builtin_descriptor_geodesic();
+const PluginDescriptor& builtin_descriptor_biharmonic();
 }  // namespace fae
 
 namespace {
@@ -26,7 +27,8 @@ using namespace fae;
 const PluginDescriptor& descriptor(int k) {
   return k == 0   ? builtin_descriptor_fae_bounds()
          : k == 1 ? builtin_descriptor_raised_cosine()
-                  : builtin_descriptor_geodesic();
+         : k == 2 ? builtin_descriptor_geodesic()
+                  : builtin_descriptor_biharmonic();
 }
 
 struct Grid {
@@ -54,7 +56,7 @@ const Grid& grid() {
   return g;
 }
 
-// Arguments: plugin (0 fae_bounds, 1 raised_cosine, 2 geodesic), domain size.
+// Arguments: plugin (0 fae_bounds, 1 raised_cosine, 2 geodesic, 3 biharmonic), domain size.
 void BM_GridDisc(benchmark::State& state) {
   const Grid& g = grid();
   const auto plugin =
@@ -77,7 +79,7 @@ void BM_GridDisc(benchmark::State& state) {
   state.counters["domain"] = double(domain.size());
   state.SetLabel(descriptor(int(state.range(0))).id);
 }
-BENCHMARK(BM_GridDisc)->ArgsProduct({{0, 1, 2}, {10000, 100000, 300000}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridDisc)->ArgsProduct({{0, 1, 2, 3}, {10000, 100000, 300000}})->Unit(benchmark::kMillisecond);
 
 // Every FAP of the built-in head at state.range(1) vertices, one plugin: the cost of weighting a model.
 void BM_HeadAllFaps(benchmark::State& state) {
@@ -111,7 +113,7 @@ void BM_HeadAllFaps(benchmark::State& state) {
   }
   state.SetLabel(descriptor(int(state.range(0))).id);
 }
-BENCHMARK(BM_HeadAllFaps)->ArgsProduct({{0, 1, 2}, {10000, 100000}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HeadAllFaps)->ArgsProduct({{0, 1, 2, 3}, {10000, 100000}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -84,8 +84,8 @@ const bool registered = [] {
       continue;
     }
     for (const auto& c : profile->cases)
-      for (const char* w : {"fae_bounds", "raised_cosine", "geodesic"})
-        for (const std::string& m : profile->models) params.push_back({name, c.id, w, m, ""});
+      for (const auto* w : build_plugins().of_kind(PluginKind::weighting))  // every weighting plugin
+        for (const std::string& m : profile->models) params.push_back({name, c.id, w->descriptor->id, m, ""});
   }
   for (const Param& p : params)
     ::testing::RegisterTest("Conformance", name_of(p).c_str(), nullptr, nullptr, __FILE__, __LINE__,

@@ -17,6 +17,7 @@ add_subdirectory(fit/fit_table)
 add_subdirectory(weighting/fae_bounds)
 add_subdirectory(weighting/raised_cosine)
 add_subdirectory(weighting/geodesic)
+add_subdirectory(weighting/biharmonic)
 
 # movement: the shared plumbing is movement/movement_plugin.hpp; movement/testing holds what
 # their tests share (docs/movements.md).

@@ -38,6 +38,6 @@ visemes:
   # close front vowel: the jaw a little open, the lips spread, the corners up a little
   12: {name: ih, phonemes: "I", faps: {3: 230, 4: -100, 51: -100, 5: -100, 52: -100, 6: 100, 7: 100, 53: 115, 54: 115, 12: 55, 13: 55, 59: 55, 60: 55}}
   # open back rounded vowel: the jaw open, the lips rounded and forward
-  13: {name: oh, phonemes: "Q", faps: {3: 560, 4: -80, 51: -80, 5: -120, 52: -120, 6: -90, 7: -90, 53: -90, 54: -90, 16: 160, 17: 165}}
+  13: {name: oh, phonemes: "Q", faps: {3: 560, 4: -80, 51: -80, 5: -120, 52: -120, 6: -80, 7: -80, 53: -80, 54: -80, 16: 150, 17: 150}}
   # close back rounded vowel: the lips rounded and pushed forward round a small opening
   14: {name: ou, phonemes: "U", faps: {3: 240, 6: -75, 7: -75, 53: -70, 54: -70, 16: 155, 17: 165, 4: -40, 51: -40}}
