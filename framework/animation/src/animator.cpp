@@ -107,6 +107,7 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOpti
     c.stage = r.stage;
     c.fap[0] = r.fap;
     c.borders[0] = r.borders;
+    c.zero[0] = static_cast<int>(std::find(r.borders.begin(), r.borders.end(), 0.0f) - r.borders.begin());
     c.vertices = r.vertices;
     c.axis[0] = r.axis.normalized();
     c.pivot = r.pivot;
@@ -147,6 +148,20 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOpti
       }
     }
     passes_.push_back(std::move(c));
+  }
+  for (Compiled& c : passes_) {
+    if (c.pass != Pass::rotate_shared) continue;
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+      if (c.scale[i] != 1.0f) {
+        if (c.scale[i] != 0.0f) c.bending.push_back(static_cast<std::uint32_t>(i));
+        continue;
+      }
+      auto& runs = c.rigid_runs;
+      if (!runs.empty() && runs.back()[1] == i && c.vertices[i] == c.vertices[i - 1] + 1)
+        ++runs.back()[1];
+      else
+        runs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1)});
+    }
   }
   first_head_pass_ = passes_.size();
   for (std::size_t i = 0; i < passes_.size(); ++i)
@@ -227,6 +242,19 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
       const double F = values[static_cast<std::size_t>(c.fap[0])];
       if (F == 0) break;
       const Place p = locate(c.borders[0], F);
+      // In an interval next to 0 the effect is F times its slope (the effect at 0 is nothing):
+      // half the table read, and the common case (most values lie there for a linear rule).
+      if (const int z = c.zero[0]; (p.slope == z || p.slope == z - 1) && (F > 0) == (p.slope == z)) {
+        const float* sl = c.slope[0].data() + static_cast<std::size_t>(p.slope) * n * 3;
+        const float f = static_cast<float>(F);
+        for (std::size_t i = 0; i < n; ++i) {
+          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+          q[0] += f * sl[3 * i];
+          q[1] += f * sl[3 * i + 1];
+          q[2] += f * sl[3 * i + 2];
+        }
+        break;
+      }
       const float* at = c.at_border[0].data() + static_cast<std::size_t>(p.at) * n * 3;
       const float* sl = c.slope[0].data() + static_cast<std::size_t>(p.slope) * n * 3;
       const float t = p.offset;
@@ -306,16 +334,31 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
         w[1] += a * cy + b * dy;
         w[2] += a * cz + b * dz;
       };
-      const float a1 = 2 * sin_half * q.w(), b1 = 2 * sin_half * sin_half;  // s = 1: the whole turn
-      for (std::size_t i = 0; i < n; ++i) {
-        const float s = sc[i];
-        if (s == 0) continue;
-        if (s == 1.0f) {
-          turn_one(i, a1, b1);
-          continue;
+      // Scale 1: the whole turn, r -> r + a u x r + b u x (u x r) = r + M r, one matrix for every
+      // vertex of a run (consecutive in the mesh: a loop the compiler vectorises).
+      const float a1 = 2 * sin_half * q.w(), b1 = 2 * sin_half * sin_half;
+      const float m00 = -b1 * (uy * uy + uz * uz), m11 = -b1 * (ux * ux + uz * uz),
+                  m22 = -b1 * (ux * ux + uy * uy);
+      const float m01 = b1 * ux * uy - a1 * uz, m10 = b1 * ux * uy + a1 * uz;
+      const float m02 = b1 * ux * uz + a1 * uy, m20 = b1 * ux * uz - a1 * uy;
+      const float m12 = b1 * uy * uz - a1 * ux, m21 = b1 * uy * uz + a1 * ux;
+      for (const auto& [first, last] : c.rigid_runs) {
+        const std::size_t v = static_cast<std::size_t>(vs[first]) * 3;
+        float* w = o + v;
+        const float* from = local ? p0 + v : w;
+        const std::size_t count = (last - first) * std::size_t{3};
+        for (std::size_t k = 0; k < count; k += 3) {
+          const float rx = from[k] - px, ry = from[k + 1] - py, rz = from[k + 2] - pz;
+          const float dx = m00 * rx + m01 * ry + m02 * rz, dy = m10 * rx + m11 * ry + m12 * rz,
+                      dz = m20 * rx + m21 * ry + m22 * rz;
+          w[k] += dx;
+          w[k + 1] += dy;
+          w[k + 2] += dz;
         }
+      }
+      for (std::uint32_t i : c.bending) {
         float sh = 0, ch = 1;
-        sin_cos(0.5f * s * theta, sh, ch);
+        sin_cos(0.5f * sc[i] * theta, sh, ch);
         turn_one(i, 2 * sh * ch, 2 * sh * sh);
       }
       break;

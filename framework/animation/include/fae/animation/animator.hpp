@@ -53,6 +53,7 @@ class Animator {
     int fap[3] = {0, 0, 0};  // rotate_shared: up to three fused rules, applied in this order
     int rules = 1;
     std::vector<float> borders[3];
+    int zero[3] = {0, 0, 0};  // the index of border 0 in each
     std::vector<std::int32_t> vertices;
     // Interval-major tables. displace: per interval k, per vertex, 3 floats of slope (units per
     // FAP unit) and, per border j, 3 floats of the effect at that border. rotate_each: the same
@@ -60,6 +61,11 @@ class Animator {
     // per border), and one scale per vertex.
     std::vector<float> slope[3], at_border[3];
     std::vector<float> scale;
+    // rotate_shared: the vertices of scale 1 in runs [first, last) of `vertices` whose mesh
+    // indices follow on (turned rigidly, one matrix for all), and the indices i of the others of
+    // scale above 0 (each turned by its own angle).
+    std::vector<std::array<std::uint32_t, 2>> rigid_runs;
+    std::vector<std::uint32_t> bending;
     Eigen::Vector3f axis[3] = {Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX()};
     Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
   };
