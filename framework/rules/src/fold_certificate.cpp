@@ -115,24 +115,42 @@ CertifiedRange FoldCertifier::certify(const Rule& rule, double search_low, doubl
 void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& faces,
                                    const FoldOptions& options, CertifiedRange& range) const {
   if (faces.empty() || options.neighbour_samples <= 0) return;
+  // Each vertex's effect at each border, once (e = entries a vertex: 3 for a displacement, 1 for
+  // an angle): at value F in interval k (the outer ones extended) it is at[k] + (F - b_k) slope_k,
+  // one step a vertex for each of the many poses below.
+  const int K = rule.intervals(), e = rule.kind == RuleKind::displacement ? 3 : 1;
+  const std::size_t n = rule.vertices.size(), row = n * static_cast<std::size_t>(e);
+  const auto& b = rule.borders;
+  const int zero = static_cast<int>(std::find(b.begin(), b.end(), 0.0f) - b.begin());
+  std::vector<double> at(static_cast<std::size_t>(K + 1) * row, 0.0);
+  auto effect_row = [&](int j) { return at.data() + static_cast<std::size_t>(j) * row; };
+  for (int j = zero + 1; j <= K; ++j)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < e; ++c)
+        effect_row(j)[i * e + c] =
+            effect_row(j - 1)[i * e + c] + (double(b[j]) - b[j - 1]) * rule.entry(i, j - 1, c);
+  for (int j = zero - 1; j >= 0; --j)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < e; ++c)
+        effect_row(j)[i * e + c] =
+            effect_row(j + 1)[i * e + c] - (double(b[j + 1]) - b[j]) * rule.entry(i, j, c);
   // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
-  std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   auto pose = [&](double F) {
-    interval_coverage(rule, F, coverage);
-    for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
+    const int k =
+        std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), F) - b.begin()) - 1, 0, K - 1);
+    const double offset = F - b[static_cast<std::size_t>(k)];
+    const double* base = effect_row(k);
+    for (std::size_t i = 0; i < n; ++i) {
       const int v = rule.vertices[i];
       const Eigen::Vector3d p = mesh_.V.row(v).transpose();
-      if (rule.kind == RuleKind::displacement) {
-        Eigen::Vector3d d = Eigen::Vector3d::Zero();
-        for (int k = 0; k < rule.intervals(); ++k)
-          if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0)
-            d += c * entry3(rule, static_cast<int>(i), k);
+      if (e == 3) {
+        const Eigen::Vector3d d(base[3 * i] + offset * rule.entry(i, k, 0),
+                                base[3 * i + 1] + offset * rule.entry(i, k, 1),
+                                base[3 * i + 2] + offset * rule.entry(i, k, 2));
         posed_.row(v) = (p + d).transpose();
       } else {
-        double a = 0;
-        for (int k = 0; k < rule.intervals(); ++k)
-          if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0) a += c * rule.entry(i, k, 0);
+        const double a = base[i] + offset * rule.entry(i, k, 0);
         posed_.row(v) = (pivot + Eigen::AngleAxisd(a, axis) * (p - pivot)).transpose();
       }
     }

@@ -242,6 +242,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
   std::vector<std::int32_t> keep;
   RayPlan plan;
   std::array<const Rule*, 3> rs{};
+  // A pair's rays are read by the neighbour test too (the two rings); a triple's by the area
+  // alone, which reads the common faces' vertices only.
   auto gather = [&](std::span<const int> faps) {
     common = faces[static_cast<std::size_t>(faps[0])];
     for (std::size_t i = 1; i < faps.size(); ++i) {
@@ -251,7 +253,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       common.swap(scratch);
     }
     keep.clear();
-    for (int f : sound.with_neighbours(sound.with_neighbours(common)))
+    for (int f : faps.size() == 2 ? sound.with_neighbours(sound.with_neighbours(common)) : common)
       for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
     std::sort(keep.begin(), keep.end());
     keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
