@@ -64,6 +64,16 @@ inline void sin_cos(float x, float& s, float& c) noexcept {
   c = cos_series(x * x);
 }
 
+// Adds f times 3 floats a vertex (d) to the n vertices vs of o.
+inline void add_scaled(float* o, const std::int32_t* vs, std::size_t n, float f, const float* d) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    float* q = o + static_cast<std::size_t>(vs[i]) * 3;
+    q[0] += f * d[3 * i];
+    q[1] += f * d[3 * i + 1];
+    q[2] += f * d[3 * i + 2];
+  }
+}
+
 Eigen::Quaternionf turn(const Eigen::Vector3f& axis, float angle) {
   return Eigen::Quaternionf(Eigen::AngleAxisf(angle, axis));
 }
@@ -107,7 +117,7 @@ Animator::Animator(const Mesh& neutral, const RuleSet& rules, const AnimatorOpti
     c.stage = r.stage;
     c.fap[0] = r.fap;
     c.borders[0] = r.borders;
-    c.zero[0] = static_cast<int>(std::find(r.borders.begin(), r.borders.end(), 0.0f) - r.borders.begin());
+    c.zero = static_cast<int>(std::find(r.borders.begin(), r.borders.end(), 0.0f) - r.borders.begin());
     c.vertices = r.vertices;
     c.axis[0] = r.axis.normalized();
     c.pivot = r.pivot;
@@ -244,15 +254,9 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
       const Place p = locate(c.borders[0], F);
       // In an interval next to 0 the effect is F times its slope (the effect at 0 is nothing):
       // half the table read, and the common case (most values lie there for a linear rule).
-      if (const int z = c.zero[0]; (p.slope == z || p.slope == z - 1) && (F > 0) == (p.slope == z)) {
-        const float* sl = c.slope[0].data() + static_cast<std::size_t>(p.slope) * n * 3;
-        const float f = static_cast<float>(F);
-        for (std::size_t i = 0; i < n; ++i) {
-          float* q = o + static_cast<std::size_t>(vs[i]) * 3;
-          q[0] += f * sl[3 * i];
-          q[1] += f * sl[3 * i + 1];
-          q[2] += f * sl[3 * i + 2];
-        }
+      if (const int z = c.zero; (p.slope == z || p.slope == z - 1) && (F > 0) == (p.slope == z)) {
+        add_scaled(o, vs, n, static_cast<float>(F),
+                   c.slope[0].data() + static_cast<std::size_t>(p.slope) * n * 3);
         break;
       }
       const float* at = c.at_border[0].data() + static_cast<std::size_t>(p.at) * n * 3;
@@ -273,13 +277,7 @@ void Animator::apply(const Compiled& c, const FapValues& values, float* o, const
       const float f = c.at_border[0][static_cast<std::size_t>(p.at)] +
                       p.offset * c.slope[0][static_cast<std::size_t>(p.slope)];
       if (f == 0) break;
-      const float* sc = c.scale.data();
-      for (std::size_t i = 0; i < n; ++i) {
-        float* q = o + static_cast<std::size_t>(vs[i]) * 3;
-        q[0] += f * sc[3 * i];
-        q[1] += f * sc[3 * i + 1];
-        q[2] += f * sc[3 * i + 2];
-      }
+      add_scaled(o, vs, n, f, c.scale.data());
       break;
     }
     case Pass::rotate_each: {

@@ -53,7 +53,7 @@ class Animator {
     int fap[3] = {0, 0, 0};  // rotate_shared: up to three fused rules, applied in this order
     int rules = 1;
     std::vector<float> borders[3];
-    int zero[3] = {0, 0, 0};  // the index of border 0 in each
+    int zero = 0;  // displace: the index of border 0 in borders[0]
     std::vector<std::int32_t> vertices;
     // Interval-major tables. displace: per interval k, per vertex, 3 floats of slope (units per
     // FAP unit) and, per border j, 3 floats of the effect at that border. rotate_each: the same
