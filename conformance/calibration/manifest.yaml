@@ -51,7 +51,6 @@ cases:
     check: calibration_simple_mirror
     what: the Simple suite's mirror case on calibrated models
     targets: [0, 5, 6]
-    known_open: "issue 12: the reach of one FAP now reads other FAPs' domains (the other lip's, as a contour it may not cross), and on builtin:2000 calibrated to quad those are not quite mirror images: raise_b_lip_lm_o at -628 (fae_bounds, biharmonic) and raise_b_lip_lm at -601 (raised_cosine, geodesic) differ from the mirrored right FAP by 41 to 97 FAPU at one vertex; the other calibrated heads pass"
 
   - id: degenerate_fdps_rejected
     check: calibration_degenerate

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fae {
 namespace {
@@ -81,7 +82,6 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
     return !std::binary_search(region.excluded.begin(), region.excluded.end(), v);
   };
   const double margin = options.margin, strain = options.strain;
-  int stamp = 0;
   std::vector<int> frontier, faces;
   for (std::size_t i = 0; i < domain.size(); ++i)
     if (w[i] > 0) frontier.push_back(domain[i]);
@@ -89,7 +89,12 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
 
   // Each face around `from` that falls short at an end: the raise it asks for, or unmet.
   auto examine = [&](const std::vector<int>& from, bool record) {
-    ++stamp;
+    // The stamp counts on across calls: a face stamped by an earlier call is not taken as seen.
+    if (++stamp_ == std::numeric_limits<int>::max()) {
+      std::fill(face_stamp_.begin(), face_stamp_.end(), 0);
+      stamp_ = 1;
+    }
+    const int stamp = stamp_;
     faces.clear();
     for (int v : from)
       for (int f : faces_.of(v))

@@ -174,6 +174,32 @@ TEST(Reach, LeavesWhatItMayNotMoveAndSaysSo) {
   EXPECT_EQ(domain.size(), 1u);
 }
 
+// One ReachMesh serves every FAP of a head in turn: what a call raises does not depend on the
+// calls before it (it once did: a face seen by an earlier call in the round of the same number
+// was taken as seen already, and a brow's lowering was left folding by the lid).
+TEST(Reach, ACallDoesNotDependOnTheCallsBefore) {
+  const Mesh m = grid(30, 1, 0.3, 3);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  auto run = [&](const ReachMesh& mesh, int centre, const Eigen::Vector3d& d) {
+    auto [domain, w] = point_and_ring(adjacency, centre);
+    ReachEnd end;
+    end.displacement = d;
+    const ReachRegion region{blocked, {}, m.V.row(centre).transpose(), 10.0};
+    mesh.reach(std::span<const ReachEnd>(&end, 1), region, ReachOptions{}, domain, w);
+    return std::make_pair(domain, w);
+  };
+  const ReachMesh fresh(m), used(m);
+  // Before it, a push too small to raise anything: one round, and the last look at its faces.
+  run(used, 15 * 31 + 15, Eigen::Vector3d(1e-4, 0, 0));
+  const Eigen::Vector3d d(0.3, -0.1, 0);
+  const auto expected = run(fresh, 15 * 31 + 15, d);
+  const auto got = run(used, 15 * 31 + 15, d);
+  EXPECT_GT(expected.first.size(), 20u);
+  EXPECT_EQ(got.first, expected.first);
+  EXPECT_EQ(got.second, expected.second);
+}
+
 // A ray of two rules is the sum of their effects at the ray's values.
 TEST(JointLimits, AlongARayTheRulesAddUp) {
   const Mesh m = grid(4);

@@ -87,7 +87,8 @@ class ReachMesh {
   std::vector<Eigen::Vector3d> normal_;  // unit neutral normal per face
   std::vector<double> area_;             // doubled neutral area per face
   mutable std::vector<int> slot_;        // vertex -> index in the domain being raised, or -1
-  mutable std::vector<int> face_stamp_;
+  mutable std::vector<int> face_stamp_;  // the last examine() call that read each face
+  mutable int stamp_ = 0;
 };
 
 }  // namespace fae
