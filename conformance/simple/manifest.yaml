@@ -39,7 +39,7 @@ cases:
   - id: working_range_sweep
     check: sweep
     what: every FAP alone across its working range keeps the face sound
-    known_open: "issue 12: FAPs alone strain edges past 4: the tongue tip's shift (shift_tongue_tip at 687 on builtin:10000, fae_bounds), the inner brows with raised_cosine, geodesic and biharmonic on builtin:10000 (raise_l/r_i_eyebrow at 493 to 556 and -450: 4.01 to 4.77 at the midline, where each brow's domain ends; since a lowered brow moves straight, docs/movements.md), on calibrated heads the corners' raise (raise_l/r_cornerlip_o at -747 on builtin:2000 to extreme) and the cheek's puff (puff_l_cheek at -450 on quad to extreme); and on quad to extreme the lower lip raised alone (raise_b_lip_rm at 930, raise_b_lip_lm_o/rm_o from 793) meets the upper, where lip contact's correction folds a face the rule alone leaves sound and the fold guard draws the FAP back; fae conformance lists each"
+    known_open: "issue 12: FAPs alone strain edges past 4: the inner brows with raised_cosine and geodesic on builtin:10000 (raise_l/r_i_eyebrow at 556 and -450: 4.03 to 4.46 at the midline, where each brow's domain ends; since a lowered brow moves straight, docs/movements.md), on calibrated heads the corners' raise (raise_l/r_cornerlip_o at -747 on builtin:2000 to extreme) and the cheek's puff (puff_l_cheek at -450 on quad to extreme); and on quad to extreme the lower lip raised alone (raise_b_lip_rm at 930, raise_b_lip_lm_o/rm_o from 793) meets the upper, where lip contact's correction folds a face the rule alone leaves sound and the fold guard draws the FAP back; fae conformance lists each"
     working_range: 1
     steps: 17
     strain: 4.0
@@ -48,7 +48,7 @@ cases:
 
   - id: full_range_sweep
     check: sweep
-    known_open: "issue 12: as working_range_sweep (edge strain past 4 for the tongue tip's shift and the inner brows with raised_cosine, geodesic and biharmonic, and on calibrated heads the corners' raise and the cheek's puff; lip contact folding a face on quad to extreme); fae conformance lists each"
+    known_open: "issue 12: as working_range_sweep (edge strain past 4 for the inner brows with raised_cosine and geodesic, and on calibrated heads the corners' raise and the cheek's puff; lip contact folding a face on quad to extreme); fae conformance lists each"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|

@@ -125,6 +125,54 @@ TEST(HoldOutside, KeepsTheEffectAtTheLimit) {
   }
 }
 
+// Two rules of one FAP joined at 0: below it the first's effect, above it the second's, each
+// with its own borders, vertices and entries; a vertex only one of them moves stays still on
+// the other side; rotations alike.
+TEST(JoinSides, EachSideIsItsRulesEffect) {
+  const Mesh grid = flat_grid(3);
+  Rule below;
+  below.fap = 31;
+  below.borders = {-20, -5, 0, 8};
+  below.vertices = {4, 1};
+  below.table = {1, 0, 0, 2, 0, 0, 9, 9, 9,   // vertex 4
+                 0, 1, 0, 0, 3, 0, 9, 9, 9};  // vertex 1
+  below.low = -12;
+  below.high = 8;
+  Rule above;
+  above.fap = 31;
+  above.borders = {-1, 0, 3, 30};
+  above.vertices = {7, 4};
+  above.table = {7, 7, 7, 0, 0, 1, 0, 0, 4,   // vertex 7
+                 7, 7, 7, 1, 1, 0, 2, 0, 0};  // vertex 4
+  above.low = -1;
+  above.high = 25;
+  const Rule joined = join_sides(below, above);
+  EXPECT_EQ(joined.borders, (std::vector<float>{-20, -5, 0, 3, 30}));
+  EXPECT_FLOAT_EQ(joined.low, -12);
+  EXPECT_FLOAT_EQ(joined.high, 25);
+  for (double F : {-40.0, -20.0, -7.0, -2.0, 0.0, 1.5, 3.0, 10.0, 45.0}) {
+    MatrixX3d got = grid.V, want = grid.V;
+    apply_rule_reference(joined, F, got);
+    apply_rule_reference(F < 0 ? below : above, F, want);
+    EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-9) << "F = " << F;
+  }
+  Rule turn_below = below, turn_above = above;
+  for (Rule* r : {&turn_below, &turn_above}) {
+    r->kind = RuleKind::rotation;
+    r->axis = Eigen::Vector3f(0, 0, 1);
+    r->pivot = Eigen::Vector3f(1, 1, 0);
+    r->table.resize(r->vertices.size() * static_cast<std::size_t>(r->intervals()));
+    for (std::size_t i = 0; i < r->table.size(); ++i) r->table[i] = 0.01f * static_cast<float>(i + 1);
+  }
+  const Rule turn = join_sides(turn_below, turn_above);
+  for (double F : {-30.0, -6.0, 2.0, 12.0}) {
+    MatrixX3d got = grid.V, want = grid.V;
+    apply_rule_reference(turn, F, got);
+    apply_rule_reference(F < 0 ? turn_below : turn_above, F, want);
+    EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-6) << "turn, F = " << F;
+  }
+}
+
 // A FAP's exact range is where every one of its rules is exact: the intersection.
 TEST(ExactRange, IsTheIntersectionOverTheFapsRules) {
   std::vector<Rule> rules(3);
@@ -191,6 +239,28 @@ TEST(GeneratedRules, HoldWhereTheirCertificateEnds) {
     ++checked[static_cast<std::size_t>(r.fap)];
   }
   EXPECT_GT(checked[31], 0);
+}
+
+// A brow raised stretches the skin above the eye; lowered it presses it toward the eye's corners.
+// Each side carries its own weights (docs/weighting.md, "Each side its own weights"), so the raise
+// does not take the corners up with it as the weights the lowering needed would: the brows' raise
+// is exact over 99% of its working range at least, and the outer corner 3.7 stays within a tenth of what
+// raise_l_o_eyebrow asks of 4.5 there (with one set of weights for both ends, the raise was held
+// at 0.45 of its range on this head).
+TEST(GeneratedRules, ABrowRaisedLeavesTheEyesCornerWhereItIs) {
+  const Built& b = head();
+  for (int fap : {33, 34, 35, 36}) {
+    const WorkingRange& range = working_range(fap);
+    EXPECT_GE(exact_range(b.rules.rules, fap)[1], 0.99 * range.high) << "FAP " << fap;
+  }
+  const int corner = b.model.vertex_of({3, 7}), brow = b.model.vertex_of({4, 5});
+  ASSERT_GE(corner, 0);
+  MatrixX3d P = b.model.mesh.V;
+  for (const Rule& r : b.rules.rules)
+    if (r.fap == 35) apply_rule_reference(r, working_range(35).high, P);
+  const double asked = (P.row(brow) - b.model.mesh.V.row(brow)).norm();
+  EXPECT_GT(asked, 0);
+  EXPECT_LT((P.row(corner) - b.model.mesh.V.row(corner)).norm(), 0.1 * asked);
 }
 
 double lip_gap(const FaceModel& m, const std::vector<float>& p) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -179,6 +180,49 @@ void hold_outside(Rule& rule, float low, float high) {
   // At the rule's own limit too: the intervals past it are zeroed exactly.
   if (std::isfinite(high) && high <= rule.high) hold_side(rule, std::max(high, 0.0f), 1);
   if (std::isfinite(low) && low >= rule.low) hold_side(rule, std::min(low, 0.0f), -1);
+}
+
+Rule join_sides(const Rule& negative, const Rule& positive) {
+  Rule out = negative;
+  const std::size_t e = static_cast<std::size_t>(negative.entry_size());
+  // Each side's intervals: those of `negative` that end at or below 0, of `positive` from 0 up.
+  const auto zero_n = static_cast<std::size_t>(
+      std::find(negative.borders.begin(), negative.borders.end(), 0.0f) - negative.borders.begin());
+  const auto zero_p = static_cast<std::size_t>(
+      std::find(positive.borders.begin(), positive.borders.end(), 0.0f) - positive.borders.begin());
+  out.borders.assign(negative.borders.begin(),
+                     negative.borders.begin() + static_cast<std::ptrdiff_t>(zero_n));
+  out.borders.insert(out.borders.end(), positive.borders.begin() + static_cast<std::ptrdiff_t>(zero_p),
+                     positive.borders.end());
+  const std::size_t below = zero_n, above = positive.borders.size() - 1 - zero_p, K = below + above;
+  // The vertices: `negative`'s, then those only `positive` moves, in its order.
+  std::vector<std::int32_t> sorted_n(negative.vertices);
+  std::sort(sorted_n.begin(), sorted_n.end());
+  out.vertices = negative.vertices;
+  for (std::int32_t v : positive.vertices)
+    if (!std::binary_search(sorted_n.begin(), sorted_n.end(), v)) out.vertices.push_back(v);
+  std::vector<std::size_t> slot_p(out.vertices.size(), SIZE_MAX);
+  {
+    std::vector<std::pair<std::int32_t, std::size_t>> at(positive.vertices.size());
+    for (std::size_t q = 0; q < at.size(); ++q) at[q] = {positive.vertices[q], q};
+    std::sort(at.begin(), at.end());
+    for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+      const auto it = std::lower_bound(at.begin(), at.end(), std::make_pair(out.vertices[i], std::size_t{0}));
+      if (it != at.end() && it->first == out.vertices[i]) slot_p[i] = it->second;
+    }
+  }
+  out.table.assign(out.vertices.size() * K * e, 0.0f);
+  const std::size_t stride_n = static_cast<std::size_t>(negative.intervals()) * e,
+                    stride_p = static_cast<std::size_t>(positive.intervals()) * e;
+  for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+    float* row = out.table.data() + i * K * e;
+    if (i < negative.vertices.size()) std::copy_n(negative.table.data() + i * stride_n, below * e, row);
+    if (slot_p[i] != SIZE_MAX)
+      std::copy_n(positive.table.data() + slot_p[i] * stride_p + zero_p * e, above * e, row + below * e);
+  }
+  out.low = negative.low;
+  out.high = positive.high;
+  return out;
 }
 
 std::array<double, 2> exact_range(std::span<const Rule> rules, int fap) {

@@ -19,6 +19,12 @@
 namespace fae {
 namespace {
 
+// A side's own weights (weights raised for one end of the working range alone) keep every edge
+// within 1 + this of its length there: without it, weights raised only for a brow's raise leave
+// the skin beside the feature point at 0 and stretch the edge between them to 6 times its length
+// (the suites' bound is 5 times: docs/conformance.md).
+constexpr double kOwnSideStrain = 2;
+
 bool is_head_rotation(int fap) { return fap_info(fap).feature_point == FeaturePointId{7, 1}; }
 
 // The domain is exactly one rigid body: it moves as a whole.
@@ -298,26 +304,46 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   share_families(model, all_domains, all_weights);
   // Then each weighted FAP's weights raised until no face folds at its working range's ends:
   // the movement's whole effect there is read from the rule the weights make at its feature point.
+  // `side` -1: the low end only, +1: the high end only (then with the strain limit kOwnSideStrain),
+  // 0: both.
   auto carry = [&](int n, const Rule& rule, const std::vector<int>& excluded, std::vector<int>& domain,
-                   std::vector<float>& weights) {
+                   std::vector<float>& weights, int side) {
     const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
     const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
     const WorkingRange& range = working_range(n);
-    const std::vector<ReachEnd> ends = reach_ends(rule, fp_vertex, fp, std::max(range.low, double(rule.low)),
-                                                  std::min(range.high, double(rule.high)));
+    const std::vector<ReachEnd> ends =
+        reach_ends(rule, fp_vertex, fp, side > 0 ? 0.0 : std::max(range.low, double(rule.low)),
+                   side < 0 ? 0.0 : std::min(range.high, double(rule.high)));
     const ReachRegion region{on_body, excluded, fp, max_reach_es(n) * fapu->es0};
     ReachOptions ro;
     ro.margin = options.reach_margin;
     ro.strain = options.reach_strain;
-    set.reach[static_cast<std::size_t>(n)] = reach_mesh.reach(ends, region, ro, domain, weights);
+    if (side != 0) ro.strain = kOwnSideStrain;
+    return reach_mesh.reach(ends, region, ro, domain, weights);
   };
+  // Each side of a FAP's range may also carry weights of its own, raised for its end alone: a
+  // brow raised only stretches the skin between it and the eye's corner, lowered it presses it
+  // together and needs the corner to follow; weights raised for both ends carry the corner up
+  // with the raised brow and fold the lids there. Where the rule of both ends' weights is not
+  // certified over a side of the working range, pass 2 tries that side's own weights and keeps
+  // those whose rule is certified further (fae/rules/rule.hpp, join_sides). Not for a separable
+  // rule (the jaw: one law times one weight a vertex).
+  struct Weighted {
+    std::vector<int> domain;
+    std::vector<float> weights;
+  };
+  std::array<Weighted, kFapCount + 1> unreached;  // the weights before the reach
+  std::array<bool, kFapCount + 1> two_sided{};
   for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {
-    if (!weighted[static_cast<std::size_t>(n)]) continue;
-    std::vector<int>& domain = all_domains[static_cast<std::size_t>(n)];
-    std::vector<float>& weights = all_weights[static_cast<std::size_t>(n)];
+    const auto u = static_cast<std::size_t>(n);
+    if (!weighted[u]) continue;
+    std::vector<int>& domain = all_domains[u];
+    std::vector<float>& weights = all_weights[u];
     auto first = make_rule(n, movement_of(n), domain, weights);
     if (!first) return first.error();
-    carry(n, *first, across_contour(model, n), domain, weights);
+    two_sided[u] = !first->separable();
+    if (two_sided[u]) unreached[u] = {domain, weights};
+    set.reach[u] = carry(n, *first, across_contour(model, n), domain, weights, 0);
   }
 
   // Pass 2: each FAP's rule from its weighted domain.
@@ -328,15 +354,18 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     std::vector<int> domain = all_domains[static_cast<std::size_t>(n)];
     std::vector<float> weights = all_weights[static_cast<std::size_t>(n)];
     // Bodies the FAP carries move with it in full.
-    for (const std::string& carried : s.carries) {
-      const RigidPart* body = model.rigid_part(carried);
-      if (!body) continue;
-      for (int v : body->vertices)
-        if (!std::binary_search(s.domain.begin(), s.domain.end(), v)) {
-          domain.push_back(v);
-          weights.push_back(1.0f);
-        }
-    }
+    auto add_carried = [&](std::vector<int>& d, std::vector<float>& w) {
+      for (const std::string& carried : s.carries) {
+        const RigidPart* body = model.rigid_part(carried);
+        if (!body) continue;
+        for (int v : body->vertices)
+          if (!std::binary_search(s.domain.begin(), s.domain.end(), v)) {
+            d.push_back(v);
+            w.push_back(1.0f);
+          }
+      }
+    };
+    add_carried(domain, weights);
     // An eyeball thrust carries its lids: a lid vertex moves with the ball in full where it
     // lies on it and less further out, to nothing at 3 radii from its centre.
     const bool thrust = is_eyeball_thrust(n) && is_rigid_body(model, s.domain);
@@ -346,13 +375,44 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     if (!rule) return rule.error();
     if (thrust && options.reach) {
       // The lids a thrust carries are skin: their weights are carried as a weighted FAP's are.
-      carry(n, *rule, {}, domain, weights);
+      set.reach[static_cast<std::size_t>(n)] = carry(n, *rule, {}, domain, weights, 0);
       rule = make_rule(n, movement_of(n), domain, weights);
       if (!rule) return rule.error();
     }
     // Its certificate, searched over twice the working range.
     const WorkingRange& range = working_range(n);
-    set.certified[static_cast<std::size_t>(n)] = certifier.certify(*rule, 2 * range.low, 2 * range.high);
+    CertifiedRange& certified = set.certified[static_cast<std::size_t>(n)];
+    certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
+    if (two_sided[static_cast<std::size_t>(n)] &&
+        (certified.low > range.low || certified.high < range.high)) {
+      // Per side short of the working range: the rule of that side's own weights, where it is
+      // certified further.
+      Weighted& start = unreached[static_cast<std::size_t>(n)];
+      auto first = make_rule(n, movement_of(n), start.domain, start.weights);
+      if (!first) return first.error();
+      const std::vector<int> excluded = across_contour(model, n);
+      std::array<Rule, 2> chosen{*rule, *rule};
+      bool changed = false;
+      for (int side = 0; side < 2; ++side) {
+        if (side == 0 ? certified.low <= range.low : certified.high >= range.high) continue;
+        Weighted w = start;
+        carry(n, *first, excluded, w.domain, w.weights, side == 0 ? -1 : 1);
+        add_carried(w.domain, w.weights);
+        auto own = make_rule(n, movement_of(n), w.domain, w.weights);
+        if (!own) return own.error();
+        if (own->separable() || own->kind != rule->kind)
+          return make_error(ErrorCode::internal, fmt::format("FAP {}: its sides' rules cannot be joined", n));
+        const CertifiedRange c = certifier.certify(*own, 2 * range.low, 2 * range.high);
+        if (side == 0 ? c.low < certified.low : c.high > certified.high) {
+          chosen[static_cast<std::size_t>(side)] = std::move(*own);
+          changed = true;
+        }
+      }
+      if (changed) {
+        *rule = join_sides(chosen[0], chosen[1]);
+        certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
+      }
+    }
     rules.push_back(std::move(*rule));
     ++set.count[static_cast<std::size_t>(n)];
   }

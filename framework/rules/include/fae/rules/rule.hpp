@@ -86,6 +86,13 @@ Eigen::Vector3d rule_effect(const Rule& rule, int vertex, const Eigen::Vector3d&
 // nothing on its side; one at it zeroes what the movement left past it; an infinite one skips.
 void hold_outside(Rule& rule, float low, float high);
 
+// One rule of two made by the same movement with different weights: `negative`'s intervals below 0
+// and `positive`'s above it (each side's borders its own; a vertex in only one of them does nothing
+// on the other side). Each side of a FAP can then carry its own weights: a brow lowered presses
+// the skin toward the eye, raised it stretches it (fae/rules/rule_generation.hpp). Both of one kind,
+// neither separable.
+Rule join_sides(const Rule& negative, const Rule& positive);
+
 // A rotation rule as one angle law times a weight per vertex: profile (radians per FAP unit, per
 // interval) and scale (per vertex of the domain, largest |scale| = 1); false when its vertices'
 // angle tables are not proportional (within 1e-6 of the largest), or it is a displacement. What
