@@ -263,6 +263,34 @@ TEST(GeneratedRules, ABrowRaisedLeavesTheEyesCornerWhereItIs) {
   EXPECT_LT((P.row(corner) - b.model.mesh.V.row(corner)).norm(), 0.1 * asked);
 }
 
+// The jaw carries the lower lip, not the neck: where the head's mesh ends below the chin, nothing
+// moves with open_jaw, and the jaw opens over its whole working range (the band that carries the
+// lower lip, carried in full down to the neck, moved the neck's cut with the chin, sheared the
+// neck's front past 75 degrees and held the jaw at 0.65 of its range on this head).
+TEST(GeneratedRules, TheJawCarriesTheLowerLipNotTheNeck) {
+  const Built& b = head();
+  const int fap = 3;
+  const WorkingRange& range = working_range(fap);
+  EXPECT_GE(exact_range(b.rules.rules, fap)[1], range.high);
+  const auto chin = b.model.feature_point({2, 1});
+  ASSERT_TRUE(chin);
+  const double lowest = b.model.mesh.V.col(1).minCoeff();
+  ASSERT_LT(lowest, chin->y());
+  MatrixX3d P = b.model.mesh.V;
+  for (const Rule& r : b.rules.rules)
+    if (r.fap == fap) apply_rule_reference(r, range.high, P);
+  const int chin_vertex = b.model.vertex_of({2, 1});
+  const double asked = (P.row(chin_vertex) - b.model.mesh.V.row(chin_vertex)).norm();
+  EXPECT_GT(asked, 0);
+  int cut = 0;
+  for (Eigen::Index v = 0; v < P.rows(); ++v) {
+    if (b.model.mesh.V(v, 1) > lowest + 0.02 * (chin->y() - lowest)) continue;
+    ++cut;
+    EXPECT_LT((P.row(v) - b.model.mesh.V.row(v)).norm(), 0.01 * asked) << "vertex " << v;
+  }
+  EXPECT_GT(cut, 0);
+}
+
 double lip_gap(const FaceModel& m, const std::vector<float>& p) {
   return at(p, m.vertex_of({2, 2})).y() - at(p, m.vertex_of({2, 3})).y();
 }

@@ -55,20 +55,28 @@ void keep_midline(const FaceModel& model, int fap, int fp_vertex, const std::vec
 }
 
 // The jaw carries the lower lip: between the mouth corners (2.4, 2.5) the domain's vertices
-// at or below the inner lower lip (2.3) turn with the jaw in full over the middle half of the
-// mouth, falling smoothly to the weighting's own weight at the corners.
+// from the inner lower lip (2.3) down to the chin's bottom (2.1) turn with the jaw in full over
+// the middle quarter of the mouth, falling smoothly to the weighting's own weight at the corners
+// and, below the chin, over half the mouth's width. The skin under the chin and the neck are not
+// the jaw's, and the fall-off across the lip is the one the jaw's working range allows: carried
+// in full over the middle half of the mouth and down to the neck, the band's sides sheared the
+// neck's and the lip's front faces past 75 degrees and held open_jaw at 0.65 of its working range
+// on builtin:2000 and builtin:10000 (docs/movements.md, "The jaw carries the lower lip").
 void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std::vector<float>& weights) {
   const auto l = model.feature_point({2, 4}), r = model.feature_point({2, 5}),
-             lip = model.feature_point({2, 3});
+             lip = model.feature_point({2, 3}), chin = model.feature_point({2, 1});
   if (!l || !r || !lip) return;
   const double x0 = 0.5 * (l->x() + r->x()), half = 0.5 * std::abs(l->x() - r->x());
   if (!(half > 0)) return;
   const double top = lip->y() + 0.05 * half;
+  const double bottom = chin && chin->y() < lip->y() ? chin->y() : -std::numeric_limits<double>::infinity();
+  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
   for (std::size_t i = 0; i < domain.size(); ++i) {
     const auto p = model.mesh.V.row(domain[i]);
     if (p.y() > top) continue;
-    const double t = std::clamp((half - std::abs(p.x() - x0)) / (0.5 * half), 0.0, 1.0);
-    weights[i] = std::max(weights[i], static_cast<float>(t * t * (3 - 2 * t)));
+    const double across = std::clamp((half - std::abs(p.x() - x0)) / (0.75 * half), 0.0, 1.0);
+    const double down = std::clamp(1 - (bottom - p.y()) / half, 0.0, 1.0);
+    weights[i] = std::max(weights[i], static_cast<float>(smooth(across) * smooth(down)));
   }
 }
 
