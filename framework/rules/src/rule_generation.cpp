@@ -326,7 +326,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     ReachOptions ro;
     ro.margin = options.reach_margin;
     ro.strain = options.reach_strain;
-    if (side != 0) ro.strain = kOwnSideStrain;
+    if (side != 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, kOwnSideStrain) : kOwnSideStrain;
     return reach_mesh.reach(ends, region, ro, domain, weights);
   };
   // Each side of a FAP's range may also carry weights of its own, raised for its end alone: a
