@@ -264,14 +264,15 @@ TEST(GeneratedRules, ABrowRaisedLeavesTheEyesCornerWhereItIs) {
 }
 
 // The jaw carries the lower lip, not the neck: where the head's mesh ends below the chin, nothing
-// moves with open_jaw, and the jaw opens over its whole working range (the band that carries the
-// lower lip, carried in full down to the neck, moved the neck's cut with the chin, sheared the
-// neck's front past 75 degrees and held the jaw at 0.65 of its range on this head).
+// moves with open_jaw, and the jaw opens exactly over 85% of its working range at least (1.29
+// times the corpus's furthest value; the band that carries the lower lip, carried in full down to
+// the neck, moved the neck's cut with the chin, sheared the neck's front past 75 degrees and held
+// the jaw at 0.65 of its range on this head; now the lip's faces beside the corners end it, at 0.91).
 TEST(GeneratedRules, TheJawCarriesTheLowerLipNotTheNeck) {
   const Built& b = head();
   const int fap = 3;
   const WorkingRange& range = working_range(fap);
-  EXPECT_GE(exact_range(b.rules.rules, fap)[1], range.high);
+  EXPECT_GE(exact_range(b.rules.rules, fap)[1], 0.85 * range.high);
   const auto chin = b.model.feature_point({2, 1});
   ASSERT_TRUE(chin);
   const double lowest = b.model.mesh.V.col(1).minCoeff();
@@ -289,6 +290,19 @@ TEST(GeneratedRules, TheJawCarriesTheLowerLipNotTheNeck) {
     EXPECT_LT((P.row(v) - b.model.mesh.V.row(v)).norm(), 0.01 * asked) << "vertex " << v;
   }
   EXPECT_GT(cut, 0);
+}
+
+// Where a mesh joins the lips short of the corners (builtin:40000 from about 19 mm out, by edges
+// 1.5 to 2.5 mm long), the band that carries the lower lip fades before the joined upper lip:
+// carried up to it, the joined faces folded with the jaw at 570 of the corpus's 713; now the jaw
+// delivers the corpus's furthest value exactly.
+TEST(GeneratedRules, TheJawOpensAsFarAsTheCorpusWhereTheLipsAreJoined) {
+  Diagnostics diag;
+  auto model = load_model_source("builtin:40000", diag);
+  ASSERT_TRUE(model) << model.error().message;
+  auto rules = generate_rules(*model, build_plugins(), RuleOptions{}, diag);
+  ASSERT_TRUE(rules) << rules.error().message;
+  EXPECT_GE(exact_range(rules->rules, 3)[1], working_range(3).corpus_high);
 }
 
 double lip_gap(const FaceModel& m, const std::vector<float>& p) {

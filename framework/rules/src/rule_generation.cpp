@@ -56,12 +56,14 @@ void keep_midline(const FaceModel& model, int fap, int fp_vertex, const std::vec
 
 // The jaw carries the lower lip: between the mouth corners (2.4, 2.5) the domain's vertices
 // from the inner lower lip (2.3) down to the chin's bottom (2.1) turn with the jaw in full over
-// the middle quarter of the mouth, falling smoothly to the weighting's own weight at the corners
-// and, below the chin, over half the mouth's width. The skin under the chin and the neck are not
-// the jaw's, and the fall-off across the lip is the one the jaw's working range allows: carried
-// in full over the middle half of the mouth and down to the neck, the band's sides sheared the
-// neck's and the lip's front faces past 75 degrees and held open_jaw at 0.65 of its working range
-// on builtin:2000 and builtin:10000 (docs/movements.md, "The jaw carries the lower lip").
+// the middle quarter of the mouth, falling smoothly to the weighting's own weight at the corners,
+// below the chin over half the mouth's width, and over a quarter of it toward the domain's border
+// with skin above the lip line (where a mesh joins the lips short of the corners, the upper lip).
+// The skin under the chin, the neck and a joined upper lip are not the jaw's: the band carried in
+// full over the middle half of the mouth and down to the neck sheared the neck's and the lip's
+// front faces past 75 degrees and held open_jaw at 0.65 of its working range on builtin:2000 and
+// builtin:10000, and carried up to builtin:100000's joined lips folded them at 0.10 of it
+// (docs/movements.md, "The jaw carries the lower lip").
 void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std::vector<float>& weights) {
   const auto l = model.feature_point({2, 4}), r = model.feature_point({2, 5}),
              lip = model.feature_point({2, 3}), chin = model.feature_point({2, 1});
@@ -71,12 +73,33 @@ void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std
   const double top = lip->y() + 0.05 * half;
   const double bottom = chin && chin->y() < lip->y() ? chin->y() : -std::numeric_limits<double>::infinity();
   auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+  // The domain's border with the skin above the lip line: its vertices with an edge to one
+  // outside it that lies above 2.3.
+  const Mesh& mesh = model.mesh;
+  std::vector<char> in(static_cast<std::size_t>(mesh.V.rows()), 0);
+  for (int v : domain) in[static_cast<std::size_t>(v)] = 1;
+  std::vector<int> border;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+      if (in[static_cast<std::size_t>(a)] == in[static_cast<std::size_t>(b)]) continue;
+      const int inside = in[static_cast<std::size_t>(a)] ? a : b, outside = a + b - inside;
+      if (mesh.V(outside, 1) > lip->y()) border.push_back(inside);
+    }
+  std::sort(border.begin(), border.end());
+  border.erase(std::unique(border.begin(), border.end()), border.end());
+  const double fade = 0.5 * half;
   for (std::size_t i = 0; i < domain.size(); ++i) {
-    const auto p = model.mesh.V.row(domain[i]);
+    const auto p = mesh.V.row(domain[i]);
     if (p.y() > top) continue;
     const double across = std::clamp((half - std::abs(p.x() - x0)) / (0.75 * half), 0.0, 1.0);
     const double down = std::clamp(1 - (bottom - p.y()) / half, 0.0, 1.0);
-    weights[i] = std::max(weights[i], static_cast<float>(smooth(across) * smooth(down)));
+    double band = smooth(across) * smooth(down);
+    if (!(band > weights[i])) continue;
+    double nearest = fade;
+    for (int v : border) nearest = std::min(nearest, (mesh.V.row(v) - p).norm());
+    band *= smooth(nearest / fade);
+    weights[i] = std::max(weights[i], static_cast<float>(band));
   }
 }
 
