@@ -74,8 +74,9 @@ void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std
   const double bottom = chin && chin->y() < lip->y() ? chin->y() : -std::numeric_limits<double>::infinity();
   auto smooth = [](double t) { return t * t * (3 - 2 * t); };
   // The domain's border with the skin above the lip line: its vertices with an edge to one
-  // outside it that lies above 2.3.
+  // outside it that lies above 2.3, those near enough to the band to fade it.
   const Mesh& mesh = model.mesh;
+  const double fade = 0.5 * half;
   std::vector<char> in(static_cast<std::size_t>(mesh.V.rows()), 0);
   for (int v : domain) in[static_cast<std::size_t>(v)] = 1;
   std::vector<int> border;
@@ -84,11 +85,12 @@ void carry_lower_lip(const FaceModel& model, const std::vector<int>& domain, std
       const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
       if (in[static_cast<std::size_t>(a)] == in[static_cast<std::size_t>(b)]) continue;
       const int inside = in[static_cast<std::size_t>(a)] ? a : b, outside = a + b - inside;
-      if (mesh.V(outside, 1) > lip->y()) border.push_back(inside);
+      if (mesh.V(outside, 1) > lip->y() && mesh.V(inside, 1) < top + fade &&
+          std::abs(mesh.V(inside, 0) - x0) < half + fade)
+        border.push_back(inside);
     }
   std::sort(border.begin(), border.end());
   border.erase(std::unique(border.begin(), border.end()), border.end());
-  const double fade = 0.5 * half;
   for (std::size_t i = 0; i < domain.size(); ++i) {
     const auto p = mesh.V.row(domain[i]);
     if (p.y() > top) continue;
