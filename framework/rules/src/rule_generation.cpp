@@ -361,12 +361,15 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   // certified over a side of the working range, pass 2 tries that side's own weights and keeps
   // those whose rule is certified further (fae/rules/rule.hpp, join_sides). Not for a separable
   // rule (the jaw: one law times one weight a vertex).
-  struct Weighted {
+  // A non-separable weighted FAP's weights before the reach, the rule they make and the vertices
+  // across its contour: where pass 2 starts a side's own weights from (empty domain: none).
+  struct Unreached {
     std::vector<int> domain;
     std::vector<float> weights;
+    Rule rule;
+    std::vector<int> excluded;
   };
-  std::array<Weighted, kFapCount + 1> unreached;  // the weights before the reach
-  std::array<bool, kFapCount + 1> two_sided{};
+  std::array<Unreached, kFapCount + 1> unreached;
   for (int n = kFirstLowLevelFap; n <= kFapCount && options.reach; ++n) {
     const auto u = static_cast<std::size_t>(n);
     if (!weighted[u]) continue;
@@ -374,9 +377,9 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     std::vector<float>& weights = all_weights[u];
     auto first = make_rule(n, movement_of(n), domain, weights);
     if (!first) return first.error();
-    two_sided[u] = !first->separable();
-    if (two_sided[u]) unreached[u] = {domain, weights};
-    set.reach[u] = carry(n, *first, across_contour(model, n), domain, weights, 0);
+    std::vector<int> excluded = across_contour(model, n);
+    if (!first->separable()) unreached[u] = {domain, weights, *first, excluded};
+    set.reach[u] = carry(n, *first, excluded, domain, weights, 0);
   }
 
   // Pass 2: each FAP's rule from its weighted domain.
@@ -416,22 +419,19 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     const WorkingRange& range = working_range(n);
     CertifiedRange& certified = set.certified[static_cast<std::size_t>(n)];
     certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
-    if (two_sided[static_cast<std::size_t>(n)] &&
-        (certified.low > range.low || certified.high < range.high)) {
+    const Unreached& start = unreached[static_cast<std::size_t>(n)];
+    if (!start.domain.empty() && (certified.low > range.low || certified.high < range.high)) {
       // Per side short of the working range: the rule of that side's own weights, where it is
       // certified further.
-      Weighted& start = unreached[static_cast<std::size_t>(n)];
-      auto first = make_rule(n, movement_of(n), start.domain, start.weights);
-      if (!first) return first.error();
-      const std::vector<int> excluded = across_contour(model, n);
       std::array<Rule, 2> chosen{*rule, *rule};
       bool changed = false;
       for (int side = 0; side < 2; ++side) {
         if (side == 0 ? certified.low <= range.low : certified.high >= range.high) continue;
-        Weighted w = start;
-        carry(n, *first, excluded, w.domain, w.weights, side == 0 ? -1 : 1);
-        add_carried(w.domain, w.weights);
-        auto own = make_rule(n, movement_of(n), w.domain, w.weights);
+        std::vector<int> own_domain = start.domain;
+        std::vector<float> own_weights = start.weights;
+        carry(n, start.rule, start.excluded, own_domain, own_weights, side == 0 ? -1 : 1);
+        add_carried(own_domain, own_weights);
+        auto own = make_rule(n, movement_of(n), own_domain, own_weights);
         if (!own) return own.error();
         if (own->separable() || own->kind != rule->kind)
           return make_error(ErrorCode::internal, fmt::format("FAP {}: its sides' rules cannot be joined", n));
