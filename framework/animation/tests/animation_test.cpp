@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -303,6 +304,44 @@ TEST(GeneratedRules, TheJawOpensAsFarAsTheCorpusWhereTheLipsAreJoined) {
   auto rules = generate_rules(*model, build_plugins(), RuleOptions{}, diag);
   ASSERT_TRUE(rules) << rules.error().message;
   EXPECT_GE(exact_range(rules->rules, 3)[1], working_range(3).corpus_high);
+}
+
+// The neck carries the head's turn: its weights are 1 from the chin up and 0 at the neck's cut,
+// never fall going up, and rise no steeper than 1/(1 - kNeckRounding) of the mean slope (a
+// smoothstep's 1.5 of it compressed the neck's back and front past the certificate's margin and
+// held the head's pitch and roll at 0.83 to 0.93 of their working range on this head). Now roll
+// and the head raised are exact over the whole working range and the head lowered over 0.9 of it.
+TEST(GeneratedRules, TheNeckCarriesTheHeadsTurnOverItsWorkingRange) {
+  const Built& b = head();
+  const auto chin = b.model.feature_point({2, 1});
+  ASSERT_TRUE(chin);
+  const std::vector<int>& domain = b.model.fap[48].domain;
+  ASSERT_FALSE(domain.empty());
+  const std::vector<float> w = neck_falloff(b.model, domain);
+  std::vector<std::pair<double, double>> by_height;
+  for (std::size_t i = 0; i < domain.size(); ++i) by_height.emplace_back(b.model.mesh.V(domain[i], 1), w[i]);
+  std::sort(by_height.begin(), by_height.end());
+  const double low = by_height.front().first, length = chin->y() - low;
+  ASSERT_GT(length, 0);
+  EXPECT_EQ(by_height.front().second, 0.0);
+  const double steepest = 1 / (1 - kNeckRounding) / length;
+  for (std::size_t i = 1; i < by_height.size(); ++i) {
+    const auto& [y0, w0] = by_height[i - 1];
+    const auto& [y1, w1] = by_height[i];
+    if (y1 >= chin->y()) {
+      EXPECT_EQ(w1, 1.0f) << "at y " << y1;
+    }
+    EXPECT_GE(w1, w0 - 1e-6) << "at y " << y1;
+    if (y1 - y0 > 1e-3 * length) {
+      EXPECT_LE((w1 - w0) / (y1 - y0), steepest * (1 + 1e-4)) << "at y " << y1;
+    }
+  }
+  for (int fap : {48, 50}) {
+    const WorkingRange& range = working_range(fap);
+    const auto exact = exact_range(b.rules.rules, fap);
+    EXPECT_LE(exact[0], range.low) << "FAP " << fap;
+    EXPECT_GE(exact[1], (fap == 48 ? 0.9 : 1.0) * range.high) << "FAP " << fap;
+  }
 }
 
 double lip_gap(const FaceModel& m, const std::vector<float>& p) {

@@ -232,9 +232,18 @@ std::vector<float> neck_falloff(const FaceModel& model, const std::vector<int>& 
   for (int v : domain) low = std::min(low, model.mesh.V(v, 1));
   const double top = chin->y();
   if (top - low <= 0) return w;
+  // Linear in height with its ends rounded over kNeckRounding of the length each (C1: the slope
+  // rises from 0 and falls back to 0), so the steepest slope is 1/(1 - kNeckRounding) of the mean
+  // where a smoothstep's is 1.5 of it: the neck's front and back, which a pitch or roll
+  // compresses by the angle times their distance from the pivot times that slope, keep their
+  // area over the whole working range (docs/movements.md, "The neck's fall-off").
+  constexpr double d = kNeckRounding, k = 1 / (1 - d);
   for (std::size_t i = 0; i < domain.size(); ++i) {
     const double t = std::clamp((model.mesh.V(domain[i], 1) - low) / (top - low), 0.0, 1.0);
-    w[i] = static_cast<float>(t * t * (3 - 2 * t));
+    const double x = t < d       ? k * t * t / (2 * d)
+                     : t > 1 - d ? 1 - k * (1 - t) * (1 - t) / (2 * d)
+                                 : k * (t - d / 2);
+    w[i] = static_cast<float>(x);
   }
   return w;
 }

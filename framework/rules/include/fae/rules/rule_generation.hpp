@@ -68,8 +68,11 @@ inline std::array<int, 2> eyeball_thrust_lids(int fap) {
   return fap == 27 ? std::array<int, 2>{19, 21} : std::array<int, 2>{20, 22};
 }
 
-// Weights of the head rotations: 1 from the bottom of the chin (2.1) up, falling smoothly to
-// 0 at the lowest vertex of the domain (the neck's cut).
+// Weights of the head rotations: 1 from the bottom of the chin (2.1) up, falling to 0 at the
+// lowest vertex of the domain (the neck's cut): linear in height, its two ends rounded over
+// kNeckRounding of the fall-off's length each (continuous slope, steepest 1/(1 - kNeckRounding)
+// times the mean).
+inline constexpr double kNeckRounding = 0.1;
 std::vector<float> neck_falloff(const FaceModel& model, const std::vector<int>& domain);
 
 }  // namespace fae
