@@ -336,11 +336,26 @@ TEST(GeneratedRules, TheNeckCarriesTheHeadsTurnOverItsWorkingRange) {
       EXPECT_LE((w1 - w0) / (y1 - y0), steepest * (1 + 1e-4)) << "at y " << y1;
     }
   }
+  // The head above the chin turns by exactly F * 1e-5 rad about the FAP's axis through the pivot
+  // at those ends (the nose tip measured: far from the pivot, on the part that turns whole).
+  const int nose = b.model.vertex_of({9, 3});
+  ASSERT_GE(nose, 0);
   for (int fap : {48, 50}) {
     const WorkingRange& range = working_range(fap);
-    const auto exact = exact_range(b.rules.rules, fap);
-    EXPECT_LE(exact[0], range.low) << "FAP " << fap;
-    EXPECT_GE(exact[1], (fap == 48 ? 0.9 : 1.0) * range.high) << "FAP " << fap;
+    const Rule* rule = nullptr;
+    for (const Rule& r : b.rules.rules)
+      if (r.fap == fap) rule = &r;
+    ASSERT_NE(rule, nullptr);
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    axis[fap_info(fap).axis()] = 1;
+    const Eigen::Vector3d pivot = rule->pivot.cast<double>(), p = b.model.mesh.V.row(nose).transpose();
+    for (double F : {range.low, (fap == 48 ? 0.9 : 1.0) * range.high}) {
+      MatrixX3d P = b.model.mesh.V;
+      apply_rule_reference(*rule, F, P);
+      const Eigen::Vector3d want = pivot + Eigen::AngleAxisd(F * kAngleUnitRad, axis) * (p - pivot);
+      EXPECT_LT((P.row(nose).transpose() - want).norm(), 1e-4 * (p - pivot).norm())
+          << "FAP " << fap << " at " << F;
+    }
   }
 }
 
