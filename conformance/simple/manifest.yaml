@@ -22,7 +22,7 @@ cases:
   - id: working_range_exact
     check: working_range_exact
     what: every FAP's rules are exact over its whole working range (their fold certificate covers it)
-    known_open: "issue 12: where the reach cannot carry the weights far enough, the certificate holds a FAP inside its working range (the eyelids, the inner brows and the jaw on the built-in heads; fae conformance lists each)"
+    known_open: "issue 12: where the reach cannot carry the weights far enough, the certificate holds a FAP inside its working range (on the built-in heads the lids' opening, the brows lowered, the jaw, some lip and cheek FAPs, the head lowered, the tongue's roll; fae conformance lists each)"
 
   - id: rotation_is_exact
     check: rotation

@@ -264,6 +264,16 @@ TEST(GeneratedRules, ABrowRaisedLeavesTheEyesCornerWhereItIs) {
   EXPECT_LT((P.row(corner) - b.model.mesh.V.row(corner)).norm(), 0.1 * asked);
 }
 
+// How far, in MNS, open_jaw at F (the rules alone) leaves the chin (2.1) from dropping F MNS.
+double chin_drop_error(const FaceModel& model, const RuleSet& rules, double F) {
+  MatrixX3d P = model.mesh.V;
+  for (const Rule& r : rules.rules)
+    if (r.fap == 3) apply_rule_reference(r, F, P);
+  const int chin = model.vertex_of({2, 1});
+  const double mns = rules.fapu.unit(FapuKind::mns);
+  return std::abs((P(chin, 1) - model.mesh.V(chin, 1)) / mns + F);
+}
+
 // The jaw carries the lower lip, not the neck: where the head's mesh ends below the chin, nothing
 // moves with open_jaw, and the jaw opens exactly over 85% of its working range at least (1.29
 // times the corpus's furthest value; the band that carries the lower lip, carried in full down to
@@ -274,6 +284,7 @@ TEST(GeneratedRules, TheJawCarriesTheLowerLipNotTheNeck) {
   const int fap = 3;
   const WorkingRange& range = working_range(fap);
   EXPECT_GE(exact_range(b.rules.rules, fap)[1], 0.85 * range.high);
+  EXPECT_LT(chin_drop_error(b.model, b.rules, 0.85 * range.high), 1e-3);
   const auto chin = b.model.feature_point({2, 1});
   ASSERT_TRUE(chin);
   const double lowest = b.model.mesh.V.col(1).minCoeff();
@@ -304,6 +315,7 @@ TEST(GeneratedRules, TheJawOpensAsFarAsTheCorpusWhereTheLipsAreJoined) {
   auto rules = generate_rules(*model, build_plugins(), RuleOptions{}, diag);
   ASSERT_TRUE(rules) << rules.error().message;
   EXPECT_GE(exact_range(rules->rules, 3)[1], working_range(3).corpus_high);
+  EXPECT_LT(chin_drop_error(*model, *rules, working_range(3).corpus_high), 1e-3);
 }
 
 // The neck carries the head's turn: its weights are 1 from the chin up and 0 at the neck's cut,
