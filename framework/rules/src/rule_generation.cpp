@@ -236,7 +236,7 @@ std::vector<float> neck_falloff(const FaceModel& model, const std::vector<int>& 
   // rises from 0 and falls back to 0), so the steepest slope is 1/(1 - kNeckRounding) of the mean
   // where a smoothstep's is 1.5 of it: the neck's front and back, which a pitch or roll
   // compresses by the angle times their distance from the pivot times that slope, keep their
-  // area over the whole working range (docs/movements.md, "The neck's fall-off").
+  // area over most of the working range (docs/movements.md, "The neck's fall-off").
   constexpr double d = kNeckRounding, k = 1 / (1 - d);
   for (std::size_t i = 0; i < domain.size(); ++i) {
     const double t = std::clamp((model.mesh.V(domain[i], 1) - low) / (top - low), 0.0, 1.0);
