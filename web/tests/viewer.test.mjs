@@ -86,7 +86,7 @@ try {
   const moved = await page.evaluate(() => {
     const input = document.querySelector('#sliders input[data-fap="3"]');
     const before = [];
-    const n = 11074;
+    const n = window.fae.vertexCount(0);
     for (let i = 0; i < n; i += 7) before.push(window.fae.vertex(0, i));
     input.value = input.max;
     input.dispatchEvent(new Event('input'));

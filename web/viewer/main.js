@@ -537,6 +537,7 @@ window.fae = {
   pause: () => { state.playing = false; },
   setTime,
   frameTime: (f) => stream.times[f],
+  vertexCount: (rig) => state.rigs[rig].count,
   vertex: (rig, i) => {
     state.rigs[rig].morph();
     return state.rigs[rig].vertex(i).toArray();
