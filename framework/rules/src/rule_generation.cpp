@@ -387,8 +387,15 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     auto first = make_rule(n, movement_of(n), domain, weights);
     if (!first) return first.error();
     std::vector<int> excluded = across_contour(model, n);
-    if (!first->separable()) unreached[u] = {domain, weights, *first, excluded};
+    const bool two_sided = !first->separable();
+    std::vector<int> before_domain;
+    std::vector<float> before_weights;
+    if (two_sided) before_domain = domain, before_weights = weights;
     set.reach[u] = carry(n, *first, excluded, domain, weights, 0);
+    // Kept for pass 2 without copying the rule or the contour: the reach has read them.
+    if (two_sided)
+      unreached[u] = {std::move(before_domain), std::move(before_weights), std::move(*first),
+                      std::move(excluded)};
   }
 
   // Pass 2: each FAP's rule from its weighted domain.
