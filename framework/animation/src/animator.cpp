@@ -230,17 +230,20 @@ bool Animator::guard(FapValues& values, std::span<float> out) const noexcept {
     if (!guard_.turned(out, active & ~moving, more)) break;
     moving |= round < 3 ? more : active;
   }
+  // out holds the pose at lo (0 here) whenever the last trial was lo's.
   double lo = 0, hi = 1;
+  bool at_lo = true;
   for (int i = 0; i < kGuardHalvings; ++i) {
     const double mid = 0.5 * (lo + hi);
     scaled(mid);
     pose(trial, out);
     FapMask turned_by;
-    (guard_.turned(out, active, turned_by) ? hi : lo) = mid;
+    at_lo = !guard_.turned(out, active, turned_by);
+    (at_lo ? lo : hi) = mid;
   }
   scaled(lo);
   values = trial;
-  pose(values, out);
+  if (!at_lo) pose(values, out);
   return true;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 #include "fae/animation/animator.hpp"
@@ -689,6 +690,34 @@ TEST(FoldGuard, DrawsFapsSentTogetherBackUntilNoFaceIsTurned) {
   EXPECT_LE(t, 1 / 1.8);
   EXPECT_GT(t, 1 / 1.8 - step);
   EXPECT_FLOAT_EQ(out[3 * 12], float(2 + 1.8 * t));
+}
+
+// The frame the guard gives back is the pose of the values it gives back (its last trial's pose,
+// when that trial was the one kept), bit for bit, on frames it draws back (every FAP at up to 40%
+// of its default range, the head turned every fourth frame).
+TEST(FoldGuard, ItsFrameIsThePoseOfTheValuesItReturns) {
+  for (const Built* b : {&head(), &quad_head()}) {
+    const Animator animator(b->model.mesh, b->rules);
+    std::vector<float> out(animator.vertex_count() * 3), again(out.size());
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.4, 0.4);
+    int drawn = 0;
+    for (int frame = 0; frame < 40; ++frame) {
+      FapValues values{};
+      for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+        if (n >= 48 && n <= 50 && frame % 4 != 0) continue;
+        values[std::size_t(n)] = std::round(u(rng) * fap_info(n).default_range_fapu());
+        if (fap_info(n).direction == Direction::unidirectional)
+          values[std::size_t(n)] = std::abs(values[std::size_t(n)]);
+      }
+      FapValues adjusted{};
+      if (!animator.animate(values, out, &adjusted)) continue;
+      ++drawn;
+      animator.pose(adjusted, again);
+      EXPECT_TRUE(out == again) << "frame " << frame;
+    }
+    EXPECT_GT(drawn, 10);  // the guard acted
+  }
 }
 
 }  // namespace
