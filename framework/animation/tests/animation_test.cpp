@@ -372,6 +372,33 @@ TEST(GeneratedRules, TheNeckCarriesTheHeadsTurnOverItsWorkingRange) {
   }
 }
 
+// An upper lid opening turns each vertex of its skin by its weight's share of the margin's turn.
+// Moving each one's y by its share, as closing does, took the skin near the top of the ball to the
+// top of its circle early, where it crowded and its faces turned over: the opening was held at
+// 0.39 of the working range on this head and 0.68 on quad. Now 3.1 and 3.2 rise by exactly F IRISD
+// out to 0.75 of the working range's opening end, and no face folds.
+TEST(GeneratedRules, TheUpperLidsOpenOverTheBall) {
+  for (const Built* b : {&head(), &quad_head()}) {
+    const double irisd = b->rules.fapu.unit(FapuKind::irisd);
+    const SoundMesh sound(b->model.mesh);
+    std::vector<int> faces(static_cast<std::size_t>(b->model.mesh.F.rows()));
+    std::iota(faces.begin(), faces.end(), 0);
+    for (int fap : {19, 20}) {
+      const double F = 0.75 * working_range(fap).low;
+      EXPECT_LE(exact_range(b->rules.rules, fap)[0], F) << "FAP " << fap;
+      MatrixX3d P = b->model.mesh.V;
+      for (const Rule& r : b->rules.rules)
+        if (r.fap == fap) apply_rule_reference(r, F, P);
+      const int v = b->model.vertex_of(fap_info(fap).feature_point);
+      ASSERT_GE(v, 0);
+      EXPECT_NEAR(P(v, 1) - b->model.mesh.V(v, 1), F * irisd * fap_info(fap).sign(), 1e-3 * irisd)
+          << "FAP " << fap;
+      EXPECT_EQ(sound.folds(P, faces), 0) << "FAP " << fap;
+      EXPECT_EQ(sound.turned(P, faces), 0) << "FAP " << fap;
+    }
+  }
+}
+
 double lip_gap(const FaceModel& m, const std::vector<float>& p) {
   return at(p, m.vertex_of({2, 2})).y() - at(p, m.vertex_of({2, 3})).y();
 }

@@ -1,12 +1,15 @@
 // movement plugin rotate_weighted_x: the paper's "weighted X rotation", for the eyelids 19-22.
 // Every domain vertex turns about the x-parallel axis through the pivot (the eyeball centre) by
-// its own angle, chosen so that its y changes by w_i * F * IRISD * sign (19/20 close the top lid:
-// down; 21/22 the bottom lid: up); so the lids slide over the eyeball, each vertex keeping its
-// distance from the centre. With q = p_i - pivot in the y-z plane, rho = |q|, alpha =
-// atan2(q.z, q.y) and s = +1 in front of the centre (q.z >= 0), -1 behind:
-//   theta_i(F) = s * acos((q.y + w_i F IRISD sign) / rho) - alpha,
-// held at the top or bottom of the vertex's circle. Tabulated per vertex (docs/movements.md);
-// stage local.
+// its own angle, so the lids slide over the eyeball, each vertex keeping its distance from the
+// centre. The feature point's y changes by F * IRISD * sign (19/20 close the top lid: down; 21/22
+// the bottom lid: up). With q = p_i - pivot in the y-z plane, rho = |q|, alpha = atan2(q.z, q.y)
+// and s = +1 in front of the centre (q.z >= 0), -1 behind, the angle that moves a vertex's y by d
+// is s * acos((q.y + d) / rho) - alpha (held at the top or bottom of its circle):
+// - closing (the lid toward the middle of the eye), vertex i's y changes by w_i * F * IRISD * sign;
+// - opening (the lid toward the top or bottom of the ball), vertex i turns by w_i / w_fp times the
+//   feature point's angle: skin near the top of its circle would otherwise reach it early and
+//   crowd there, its faces turning over.
+// Tabulated per vertex (docs/movements.md); stage local.
 #include "../movement_plugin.hpp"
 
 namespace fae {
@@ -78,8 +81,13 @@ Expected<Rule> make_rule(const MovementInput& in) {
   Rule rule = start_rule(in, RuleKind::rotation, RuleStage::local);
   rule.axis = Eigen::Vector3f::UnitX();
   rule.pivot = pivot->cast<float>();
+  // Opening: the feature point moves away from the centre's height (up above it, down below it).
+  const double fw = in.weights[static_cast<std::size_t>(at - in.domain.begin())];
+  auto opening = [&](double F) { return fw > 0 && fc.rate * F * fc.qy > 0; };
   tabulate(rule, borders, n, [&](double F, std::vector<double>& out) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = theta(circle[i], F);
+    const bool open = opening(F);
+    const double turn = theta(fc, F) / (open ? fw : 1.0);
+    for (std::size_t i = 0; i < n; ++i) out[i] = open ? double(in.weights[i]) * turn : theta(circle[i], F);
   });
   // Exact while the feature point is between the top and the bottom of its circle.
   if (fc.rate != 0) {

@@ -1,10 +1,12 @@
 // rotate_weighted_x: the lid feature point moves vertically by exactly F * IRISD, every lid
 // vertex keeps its distance to the eyeball centre (so never enters the eyeball), the closed
-// upper margin (F = 1024) reaches the lower one, weighted vertices move by w * F * IRISD, and
-// vertices are held at the top or bottom of their circle.
+// upper margin (F = 1024) reaches the lower one, weighted vertices move by w * F * IRISD closing
+// and turn by w times the feature point's angle opening, and vertices are held at the top or
+// bottom of their circle.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "movement_testing.hpp"
 
@@ -92,25 +94,43 @@ TEST(RotateWeightedX, ClosedUpperMarginReachesTheLower) {
   EXPECT_LT((V.row(top) - m.mesh.V.row(bottom)).norm(), 0.05);
 }
 
+// Closing, a vertex of weight w moves its y by w * F * IRISD; opening, it turns by w times the
+// feature point's angle (skin near the top or bottom of its circle would otherwise reach it
+// early and crowd there).
 TEST(RotateWeightedX, WeightedVerticesMoveByTheirShare) {
   Case c = head_case(21);
   for (std::size_t i = 0; i < c.weights.size(); ++i) c.weights[i] = static_cast<float>((i % 3) / 2.0);
-  c.weights[static_cast<std::size_t>(std::find(c.domain.begin(), c.domain.end(), c.model->vertex_of({3, 3})) -
-                                     c.domain.begin())] = 1;
+  const int fp = c.model->vertex_of({3, 3});
+  c.weights[static_cast<std::size_t>(std::find(c.domain.begin(), c.domain.end(), fp) - c.domain.begin())] = 1;
   auto rule = plugin()->generate(c.input());
   ASSERT_TRUE(rule) << rule.error().message;
   const MatrixX3d& V0 = c.model->mesh.V;
   const double irisd = c.fapu.unit(FapuKind::irisd);
+  // A vertex's turn about x through the pivot, from neutral to V.
+  auto turn = [&](const MatrixX3d& V, int v) {
+    const double a0 = std::atan2(V0(v, 2) - c.pivot.z(), V0(v, 1) - c.pivot.y()),
+                 a1 = std::atan2(V(v, 2) - c.pivot.z(), V(v, 1) - c.pivot.y());
+    return std::remainder(a1 - a0, 2 * std::numbers::pi);
+  };
+  int opening = 0, closing = 0;
   // At the borders every vertex is exact (not only the feature point).
   for (float F : rule->borders) {
     const MatrixX3d V = applied(*rule, F, V0);
+    const double fp_turn = turn(V, fp);
     for (std::size_t i = 0; i < c.domain.size(); ++i) {
       const int v = c.domain[i];
-      const double qy = V0(v, 1) - c.pivot.y(), rho = std::hypot(qy, V0(v, 2) - c.pivot.z());
-      const double target = std::clamp(qy + c.weights[i] * F * irisd, -rho, rho);  // 21: up
-      ASSERT_NEAR(V(v, 1) - c.pivot.y(), target, 1e-5) << "F = " << F << " vertex " << v;
+      if (F > 0) {  // 21 closes the bottom lid upward
+        const double qy = V0(v, 1) - c.pivot.y(), rho = std::hypot(qy, V0(v, 2) - c.pivot.z());
+        const double target = std::clamp(qy + c.weights[i] * F * irisd, -rho, rho);
+        ASSERT_NEAR(V(v, 1) - c.pivot.y(), target, 1e-5) << "F = " << F << " vertex " << v;
+      } else {
+        ASSERT_NEAR(turn(V, v), c.weights[i] * fp_turn, 1e-5) << "F = " << F << " vertex " << v;
+      }
     }
+    (F > 0 ? closing : opening) += F != 0;
   }
+  EXPECT_GT(closing, 0);
+  EXPECT_GT(opening, 0);
 }
 
 TEST(RotateWeightedX, HandMadeShellHeldAtTheBottomOfItsCircle) {
