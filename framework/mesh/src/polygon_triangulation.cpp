@@ -58,6 +58,15 @@ bool triangulate_polygon(std::span<const Eigen::Vector3d> points, std::vector<st
   for (int i = 0; i < n && convex; ++i)
     if (cross2(q[(i + n - 1) % n], q[i], q[(i + 1) % n]) < 0) convex = false;
   if (convex) {
+    // A quad is split along its shorter diagonal (the better-shaped pair of triangles, and the
+    // same split on both sides of a mirror-symmetric mesh, whatever its corners' order); a tie
+    // or a longer polygon is fanned from its first corner.
+    if (n == 4 &&
+        (points[1] - points[3]).squaredNorm() < (points[0] - points[2]).squaredNorm() * (1 - 1e-9)) {
+      out.push_back({0, 1, 3});
+      out.push_back({1, 2, 3});
+      return true;
+    }
     fan(0, ring, out);
     return true;
   }

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "fae/mesh/mesh_geometry.hpp"
 #include "fae/mesh/mesh_io.hpp"
@@ -111,6 +114,39 @@ TEST(ObjRead, ConvexPolygonIsFannedKeepingItsWinding) {
     EXPECT_NEAR(n(f, 2), 1.0, 1e-12);
   }
   EXPECT_NEAR(face_areas(m).sum(), 5.0, 1e-12);
+}
+
+// A convex quad is split along its shorter diagonal, whichever corner the file lists first, so a
+// mirrored quad (x -> -x, corners reversed to keep the winding) is split along the mirrored
+// diagonal; a square (a tie) is split from its first corner.
+TEST(ObjRead, ConvexQuadIsSplitAlongItsShorterDiagonal) {
+  auto diagonal = [](const Mesh& m) {  // the edge both triangles share, as sorted vertex indices
+    std::array<int, 3> a{m.F(0, 0), m.F(0, 1), m.F(0, 2)}, b{m.F(1, 0), m.F(1, 1), m.F(1, 2)};
+    std::vector<int> common;
+    for (int x : a)
+      if (std::find(b.begin(), b.end(), x) != b.end()) common.push_back(x);
+    std::sort(common.begin(), common.end());
+    return common;
+  };
+  Diagnostics d;
+  // A kite whose diagonal 2-4 (0-based 1-3) is the shorter: 2 against 4.
+  const std::string kite = "v 0 0 0\nv 2 -1 0\nv 4 0 0\nv 2 1 0\n";
+  for (const char* face : {"f 1 2 3 4\n", "f 2 3 4 1\n", "f 3 4 1 2\n", "f 4 1 2 3\n"}) {
+    const Mesh m = obj_ok(kite + face, d);
+    ASSERT_EQ(m.F.rows(), 2) << face;
+    EXPECT_EQ(diagonal(m), (std::vector<int>{1, 3})) << face;
+    const MatrixX3d n = face_normals(m);
+    EXPECT_NEAR(n(0, 2), 1.0, 1e-12) << face << " keeps the winding";
+    EXPECT_NEAR(n(1, 2), 1.0, 1e-12) << face;
+    EXPECT_NEAR(face_areas(m).sum(), 4.0, 1e-12) << face;
+  }
+  // Its mirror image, corners reversed: the mirrored (again the shorter) diagonal.
+  const Mesh mirrored = obj_ok("v 0 0 0\nv -2 -1 0\nv -4 0 0\nv -2 1 0\nf 4 3 2 1\n", d);
+  EXPECT_EQ(diagonal(mirrored), (std::vector<int>{1, 3}));
+  EXPECT_NEAR(face_normals(mirrored)(0, 2), 1.0, 1e-12);
+  // A tie: from the first corner.
+  const Mesh square = obj_ok(std::string(kSquare) + "f 2 3 4 1\n", d);
+  EXPECT_EQ(diagonal(square), (std::vector<int>{1, 3}));
 }
 
 // A U shape: fanning from its first corner would cover the notch with a flipped triangle.
