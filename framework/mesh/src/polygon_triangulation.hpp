@@ -1,6 +1,7 @@
 #pragma once
 // Internal: splits a polygon of any size into triangles that keep its winding, for the mesh
-// readers. A convex polygon is fanned from its first corner; a concave one is ear-clipped in
+// readers. A convex quad is split along its shorter diagonal (a tie from its first corner), any
+// other convex polygon fanned from its first corner; a concave one is ear-clipped in
 // its best-fit (Newell) plane.
 #include <Eigen/Core>
 #include <array>

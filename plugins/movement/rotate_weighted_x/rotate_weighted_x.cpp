@@ -85,9 +85,12 @@ Expected<Rule> make_rule(const MovementInput& in) {
   const double fw = in.weights[static_cast<std::size_t>(at - in.domain.begin())];
   auto opening = [&](double F) { return fw > 0 && fc.rate * F * fc.qy > 0; };
   tabulate(rule, borders, n, [&](double F, std::vector<double>& out) {
-    const bool open = opening(F);
-    const double turn = theta(fc, F) / (open ? fw : 1.0);
-    for (std::size_t i = 0; i < n; ++i) out[i] = open ? double(in.weights[i]) * turn : theta(circle[i], F);
+    if (opening(F)) {
+      const double turn = theta(fc, F) / fw;
+      for (std::size_t i = 0; i < n; ++i) out[i] = double(in.weights[i]) * turn;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) out[i] = theta(circle[i], F);
+    }
   });
   // Exact while the feature point is between the top and the bottom of its circle.
   if (fc.rate != 0) {
@@ -100,6 +103,8 @@ Expected<Rule> make_rule(const MovementInput& in) {
 }  // namespace
 }  // namespace fae
 
-FAE_MOVEMENT_PLUGIN(rotate_weighted_x,
-                    "per-vertex rotation about x through the eyeball centre: y moves by w * F * IRISD",
-                    make_rule)
+FAE_MOVEMENT_PLUGIN(
+    rotate_weighted_x,
+    "per-vertex rotation about x through the eyeball centre: closing, y moves by w * F * IRISD; "
+    "opening, w times the feature point's turn",
+    make_rule)
