@@ -12,6 +12,9 @@ namespace {
 // is not made: far above rounding, so that a head and its mirror image (whose coordinates round
 // differently) get mirror-image weights.
 constexpr double kTolerance = 1e-6;
+// A displacement path whose pieces meet at a cosine below this (turning by more than about half a
+// degree, or back) is read where it turns too (reach_ends).
+constexpr double kPathStraight = 0.99995;
 
 }  // namespace
 
@@ -27,11 +30,36 @@ std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eig
   if (it == rule.vertices.end()) return ends;
   const std::size_t i = static_cast<std::size_t>(it - rule.vertices.begin());
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
+  auto moved = [&](double value) {
+    return rule_effect(rule, feature_vertex, feature_point, value) - feature_point;
+  };
   for (double value : {low, high}) {
     if (value == 0) continue;
     ReachEnd e;
     if (rule.kind == RuleKind::displacement) {
-      e.displacement = rule_effect(rule, feature_vertex, feature_point, value) - feature_point;
+      e.displacement = moved(value);
+      // Where the feature point's path turns on the way there (a surface-following slide: up
+      // the brow and back over the ridge), the places it turns at: with every vertex moving by
+      // its weight times the point's displacement, a face's area is affine in that displacement,
+      // so along a path straight between borders it is least at a border or at the end, and a
+      // face can fold on the way while it is sound at the end.
+      std::vector<double> borders{0.0};
+      for (float b : rule.borders)
+        if (b * value > 0 && std::abs(b) < std::abs(value)) borders.push_back(b);
+      if (value < 0) std::reverse(borders.begin() + 1, borders.end());
+      borders.push_back(value);
+      Eigen::Vector3d before = Eigen::Vector3d::Zero(), at = moved(borders.size() > 2 ? borders[1] : value);
+      for (std::size_t j = 1; j + 1 < borders.size(); ++j) {
+        const Eigen::Vector3d next = moved(borders[j + 1]);
+        const Eigen::Vector3d in = at - before, out = next - at;
+        if (in.dot(out) < kPathStraight * in.norm() * out.norm()) {  // turned, or turned back
+          ReachEnd turn;
+          turn.displacement = at;
+          ends.push_back(turn);
+          before = at;
+        }
+        at = next;
+      }
     } else {
       interval_coverage(rule, value, coverage);
       e.rotation = true;

@@ -200,6 +200,51 @@ TEST(Reach, ACallDoesNotDependOnTheCallsBefore) {
   EXPECT_EQ(got.second, expected.second);
 }
 
+// A rule whose feature point slides out and comes back (a brow sliding up and back over the
+// ridge): each vertex moves by its weight times the point's path, which goes along +x by 0.3 at
+// value 50 and back to 0.05 at 100. The face ahead of the point folds on the way and not at the
+// end, so the end alone asks the reach for nothing; reach_ends also reads the path where it turns,
+// and with it the rule is certified over the whole range. A straight path is read at its end only.
+TEST(Reach, ReadsAPathWhereItTurns) {
+  const Mesh m = grid(20);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 10 * 21 + 10;
+  const Eigen::Vector3d p0 = m.V.row(centre).transpose();
+  auto slide = [](const std::vector<float>& w, const std::vector<int>& domain, const Eigen::Vector3d& out,
+                  const Eigen::Vector3d& back) {
+    Rule r;
+    r.borders = {-1, 0, 50, 100};
+    r.vertices.assign(domain.begin(), domain.end());
+    for (float x : w)
+      for (const Eigen::Vector3d& s : {Eigen::Vector3d::Zero().eval(), (out / 50).eval(), (back / 50).eval()})
+        r.table.insert(r.table.end(), {float(x * s.x()), float(x * s.y()), float(x * s.z())});
+    return r;
+  };
+  const Eigen::Vector3d out(0.3, 0, 0), back(-0.25, 0, 0);
+  auto [domain, w] = point_and_ring(adjacency, centre);
+  const FoldCertifier certifier(m);
+  FoldOptions area;
+  area.neighbour_samples = 0;
+  EXPECT_LT(certifier.certify(slide(w, domain, out, back), 0, 100, area).high, 30);
+
+  const std::vector<ReachEnd> ends = reach_ends(slide(w, domain, out, back), centre, p0, 0, 100);
+  ASSERT_EQ(ends.size(), 2u);  // the turn at 50, then the end
+  EXPECT_NEAR((ends[0].displacement - out).norm(), 0, 1e-6);
+  EXPECT_NEAR((ends[1].displacement - (out + back)).norm(), 0, 1e-6);
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  const ReachRegion region{blocked, {}, p0, 10.0};
+  const ReachMesh mesh(m);
+  auto only_end = std::make_pair(domain, w);
+  mesh.reach(std::span<const ReachEnd>(&ends[1], 1), region, ReachOptions{}, only_end.first, only_end.second);
+  EXPECT_LT(certifier.certify(slide(only_end.second, only_end.first, out, back), 0, 100, area).high, 30);
+  const ReachReport report = mesh.reach(ends, region, ReachOptions{}, domain, w);
+  EXPECT_EQ(report.unmet, 0);
+  EXPECT_GE(certifier.certify(slide(w, domain, out, back), 0, 100, area).high, 100 - 1e-6);
+
+  // Straight: out to 0.3 at 50 and on to 0.6 at 100, one end.
+  EXPECT_EQ(reach_ends(slide(w, domain, out, out), centre, p0, 0, 100).size(), 1u);
+}
+
 // A ray of two rules is the sum of their effects at the ray's values.
 TEST(JointLimits, AlongARayTheRulesAddUp) {
   const Mesh m = grid(4);

@@ -42,9 +42,11 @@ struct ReachEnd {
 };
 
 // The ends of a rule at FAP values `low` and `high`, read at its feature point (whose weight is 1):
-// a displacement rule gives the point's displacement, a rotation rule its angle about the rule's
-// axis (for the eyelids, whose vertices each turn by their own angle, a first-order stand-in). An
-// end at 0 is left out.
+// a displacement rule gives the point's displacement, at each end and, before each end, at each
+// border where the point's path turns (a surface-following slide; every vertex moving by its
+// weight times that path, a face is least at a border or an end); a rotation rule its angle about
+// the rule's axis (for the eyelids, whose vertices each turn by their own angle, a first-order
+// stand-in). An end at 0 is left out.
 std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eigen::Vector3d& feature_point,
                                  double low, double high);
 
