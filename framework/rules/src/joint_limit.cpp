@@ -90,6 +90,44 @@ void JointLimits::apply(const Triple& t, std::array<double*, 3> v) noexcept {
   for (std::size_t i = 0; i < 3; ++i) *v[i] = x[i] * allowed / hi;
 }
 
+void JointLimits::index() {
+  gates_.clear();
+  // Each FAP's range as its joints and triples have it; one that two of them differ on (a joint
+  // made by hand) leaves the gates empty, and apply() reads every joint in full.
+  std::array<bool, kFapCount + 1> seen{};
+  bool consistent = true;
+  auto range = [&](int n, double low, double high) {
+    if (n < 0 || n > kFapCount) return consistent = false;
+    const auto u = static_cast<std::size_t>(n);
+    if (seen[u] && (low_[u] != low || high_[u] != high)) consistent = false;
+    seen[u] = true, low_[u] = low, high_[u] = high;
+    return consistent;
+  };
+  for (const Joint& j : joints) {
+    range(j.a, j.a_low, j.a_high), range(j.b, j.b_low, j.b_high);
+    Gate g;
+    g.fap = {static_cast<std::uint8_t>(j.a), static_cast<std::uint8_t>(j.b), 0};
+    for (int q = 0; q < 4; ++q) {
+      const float* stored = &j.reach[static_cast<std::size_t>(q * kAngles)];
+      g.least[static_cast<std::size_t>(q)] = std::min(1.0f, *std::min_element(stored, stored + kAngles));
+    }
+    gates_.push_back(g);
+  }
+  for (const Triple& t : triples) {
+    Gate g;
+    for (std::size_t i = 0; i < 3; ++i) {
+      range(t.fap[i], t.low[i], t.high[i]);
+      g.fap[i] = static_cast<std::uint8_t>(t.fap[i]);
+    }
+    for (int o = 0; o < 8; ++o) {
+      const float* stored = &t.reach[static_cast<std::size_t>(o * kDirections)];
+      g.least[static_cast<std::size_t>(o)] = *std::min_element(stored, stored + kDirections);
+    }
+    gates_.push_back(g);
+  }
+  if (!consistent) gates_.clear();
+}
+
 Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   if (rule.kind == RuleKind::displacement) return rule;
   Rule out;
@@ -330,6 +368,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
         if (any) out.triples.push_back(t);
       }
     }
+  out.index();
   return out;
 }
 

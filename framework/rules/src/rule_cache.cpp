@@ -302,6 +302,7 @@ Expected<RuleSet> read_rule_cache(std::string_view bytes, const std::string& whe
   for (const auto& t : r.joints.triples)
     for (int n : t.fap)
       if (!fap_ok(n)) return fail("a joint limit's FAP is out of range");
+  r.joints.index();
   for (const auto& d : kept.items()) warnings.warn(d.where, d.message);
   return r;
 }

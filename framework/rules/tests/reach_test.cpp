@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -270,6 +271,58 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
     apply_rule_reference(ray, t, got);
     EXPECT_LT((want - got).cwiseAbs().maxCoeff(), 1e-6) << "t " << t;
   }
+}
+
+// The gates apply() reads first change nothing: random joints and triples (random reaches, some
+// FAPs in several of them), random frames (values inside, beyond and at the ends of the ranges, 0
+// and both signs), drawn back with the gates and without (a copy of the joints, not indexed), bit
+// for bit; and most frames' joints are passed over by their gates, so that this is not the
+// ungated path run twice.
+TEST(JointLimits, TheGatesChangeNothing) {
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> fap(3, 12);
+  JointLimits gated;
+  auto low = [](int n) { return -100.0 - 10 * n; };
+  auto high = [](int n) { return 50.0 + 7 * n; };
+  auto reach = [&] { return unit(random) < 0.3 ? 1.0f : static_cast<float>(0.3 + 0.7 * unit(random)); };
+  for (int k = 0; k < 30; ++k) {
+    JointLimits::Joint j;
+    j.a = fap(random);
+    do j.b = fap(random);
+    while (j.b == j.a);
+    j.a_low = low(j.a), j.a_high = high(j.a), j.b_low = low(j.b), j.b_high = high(j.b);
+    for (float& r : j.reach) r = reach();
+    gated.joints.push_back(j);
+  }
+  for (int k = 0; k < 40; ++k) {
+    JointLimits::Triple t;
+    t.fap = {3 + k % 10, 3 + (k + 3) % 10, 3 + (k + 7) % 10};
+    for (std::size_t i = 0; i < 3; ++i) t.low[i] = low(t.fap[i]), t.high[i] = high(t.fap[i]);
+    for (float& r : t.reach) r = reach();
+    gated.triples.push_back(t);
+  }
+  JointLimits plain = gated;
+  gated.index();
+  int changed = 0, untouched = 0;
+  for (int frame = 0; frame < 2000; ++frame) {
+    FapValues values{};
+    const double scale = frame % 3 == 0 ? 0.3 : frame % 3 == 1 ? 0.8 : 1.5;
+    for (int n = 3; n <= 12; ++n) {
+      const double u = unit(random);
+      values[std::size_t(n)] = u < 0.1    ? 0.0
+                               : u < 0.15 ? high(n)
+                                          : (2 * unit(random) - 1) * scale * high(n) * 1.5;
+    }
+    FapValues a = values, b = values;
+    gated.apply(a);
+    plain.apply(b);
+    for (int n = 0; n <= kFapCount; ++n)
+      ASSERT_EQ(a[std::size_t(n)], b[std::size_t(n)]) << "frame " << frame << " FAP " << n;
+    (a == values ? untouched : changed)++;
+  }
+  EXPECT_GT(changed, 100);
+  EXPECT_GT(untouched, 100);
 }
 
 }  // namespace

@@ -8,10 +8,14 @@
 // the certificate says in closed form how far out each ray keeps every face; apply() draws the values of a
 // frame that go further back along their ray (docs/movements.md, "Joint limits"). A FAP alone lies on an axis
 // and is never drawn back.
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
+#include "fae/core/fap_table.hpp"
 #include "fae/rules/fold_certificate.hpp"
 #include "fae/rules/rule.hpp"
 
@@ -42,18 +46,62 @@ struct JointLimits {
   std::vector<Triple> triples;
 
   bool empty() const { return joints.empty() && triples.empty(); }
+  // Fills the gates from the joints and triples (make_joint_limits and the rule cache do, after
+  // making or reading them); apply() reads every joint and triple in full without them.
+  void index();
   // Draws each joint's pair, then each triple, of values (indexed by FAP number) back into
   // their sound region.
-  template <class Values>
-  void apply(Values& values) const noexcept {
-    for (const Joint& j : joints)
-      apply(j, values[static_cast<std::size_t>(j.a)], values[static_cast<std::size_t>(j.b)]);
-    for (const Triple& t : triples)
-      apply(t, {&values[static_cast<std::size_t>(t.fap[0])], &values[static_cast<std::size_t>(t.fap[1])],
-                &values[static_cast<std::size_t>(t.fap[2])]});
+  void apply(FapValues& values) const noexcept {
+    if (gates_.size() != joints.size() + triples.size()) {
+      for (const Joint& j : joints)
+        apply(j, values[static_cast<std::size_t>(j.a)], values[static_cast<std::size_t>(j.b)]);
+      for (const Triple& t : triples)
+        apply(t, {&values[static_cast<std::size_t>(t.fap[0])], &values[static_cast<std::size_t>(t.fap[1])],
+                  &values[static_cast<std::size_t>(t.fap[2])]});
+      return;
+    }
+    // Each FAP's fraction of its working range's end on its side, from the values as sent: a
+    // joint only draws values back (toward 0, their signs kept), so a gate passing over what
+    // these fractions leave inside its least reach passes over what apply() would leave as it is.
+    std::array<double, kFapCount + 1> fraction{};
+    for (std::size_t n = 0; n <= static_cast<std::size_t>(kFapCount); ++n)
+      fraction[n] = fraction_of_end(values[n], low_[n], high_[n]);
+    std::size_t g = 0;
+    for (const Joint& j : joints) {
+      const Gate& gate = gates_[g++];
+      const double a = values[gate.fap[0]], b = values[gate.fap[1]];
+      const int quadrant = (a > 0 ? 2 : 0) + (b > 0 ? 1 : 0);
+      if (std::max(fraction[gate.fap[0]], fraction[gate.fap[1]]) <= gate.least[quadrant]) continue;
+      apply(j, values[gate.fap[0]], values[gate.fap[1]]);
+    }
+    for (const Triple& t : triples) {
+      const Gate& gate = gates_[g++];
+      int octant = 0;
+      for (std::size_t i = 0; i < 3; ++i) octant |= (values[gate.fap[i]] > 0 ? 4 : 0) >> i;
+      if (std::max({fraction[gate.fap[0]], fraction[gate.fap[1]], fraction[gate.fap[2]]}) <=
+          gate.least[octant])
+        continue;
+      apply(t, {&values[gate.fap[0]], &values[gate.fap[1]], &values[gate.fap[2]]});
+    }
   }
   static void apply(const Joint& joint, double& a, double& b) noexcept;
   static void apply(const Triple& triple, std::array<double*, 3> values) noexcept;
+
+ private:
+  // What apply() reads of a joint or triple before the joint itself: its FAPs and, per quadrant or
+  // octant, the least fraction of the way to its ends that a ray of it keeps (min(1, its least
+  // stored reach): inside it, apply(joint) leaves the values as they are). Compact, so that the
+  // frame passes over the joints it leaves (most, most frames) reading 36 bytes each.
+  struct Gate {
+    std::array<std::uint8_t, 3> fap{};
+    std::array<float, 8> least{};
+  };
+  std::vector<Gate> gates_;
+  std::array<double, kFapCount + 1> low_{}, high_{};  // each FAP's working range, as its joints have it
+  static double fraction_of_end(double value, double low, double high) noexcept {
+    const double v = std::clamp(value, low, high), end = v < 0 ? -low : high;
+    return v == 0 || !(end > 0) ? 0.0 : std::abs(v) / end;
+  }
 };
 
 // The joints of a rule set (rules in any order): pairs and triples of rules (but the head's) that
