@@ -76,13 +76,20 @@ FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral), sound_(neutr
   vertex_faces_.resize(static_cast<std::size_t>(vertex_face_offsets_.back()));
   std::vector<int> fill(vertex_face_offsets_.begin(), vertex_face_offsets_.end() - 1);
   cross0_.resize(static_cast<std::size_t>(nf));
+  area0_.resize(static_cast<std::size_t>(nf));
+  normal0_.resize(static_cast<std::size_t>(nf));
   for (Eigen::Index f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k)
       vertex_faces_[static_cast<std::size_t>(fill[static_cast<std::size_t>(neutral.F(f, k))]++)] =
           static_cast<int>(f);
     const Eigen::Vector3d a = neutral.V.row(neutral.F(f, 0)), b = neutral.V.row(neutral.F(f, 1)),
                           c = neutral.V.row(neutral.F(f, 2));
-    cross0_[static_cast<std::size_t>(f)] = (b - a).cross(c - a);
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    cross0_[static_cast<std::size_t>(f)] = cross;
+    area0_[static_cast<std::size_t>(f)] = cross.norm();
+    normal0_[static_cast<std::size_t>(f)] = area0_[static_cast<std::size_t>(f)] > 0
+                                                ? Eigen::Vector3d(cross / area0_[static_cast<std::size_t>(f)])
+                                                : Eigen::Vector3d::Zero();
   }
   slot_.assign(static_cast<std::size_t>(nv), -1);
 }
@@ -207,13 +214,13 @@ CertifiedRange FoldCertifier::certify_displacement(const Rule& rule, const std::
   CertifiedRange out{search_low, search_high, -1, -1};
   for (int side : {-1, 1}) {
     const std::vector<Span> spans = side_spans(rule, side, side > 0 ? search_high : search_low);
+    if (spans.empty()) continue;  // nothing searched on this side (a joint's ray has one side)
     double& end = side > 0 ? out.high : out.low;
     int& limiting = side > 0 ? out.face_high : out.face_low;
     for (int f : faces) {
-      const Eigen::Vector3d& c0 = cross0_[static_cast<std::size_t>(f)];
-      const double area = c0.norm();
+      const double area = area0_[static_cast<std::size_t>(f)];
       if (!(area > 0)) continue;  // a degenerate face has no side to turn over to
-      const Eigen::Vector3d n0 = c0 / area;
+      const Eigen::Vector3d& n0 = normal0_[static_cast<std::size_t>(f)];
       const std::array<int, 3> slot{slot_[static_cast<std::size_t>(mesh_.F(f, 0))],
                                     slot_[static_cast<std::size_t>(mesh_.F(f, 1))],
                                     slot_[static_cast<std::size_t>(mesh_.F(f, 2))]};

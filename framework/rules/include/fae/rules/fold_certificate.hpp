@@ -69,8 +69,10 @@ class FoldCertifier {
 
   const Mesh& mesh_;
   std::vector<int> vertex_face_offsets_, vertex_faces_;
-  std::vector<Eigen::Vector3d> cross0_;  // each face's (p_b - p_a) x (p_c - p_a) at neutral
-  mutable std::vector<int> slot_;        // vertex -> its index in the rule being certified, or -1
+  std::vector<Eigen::Vector3d> cross0_;   // each face's (p_b - p_a) x (p_c - p_a) at neutral
+  std::vector<double> area0_;             // its norm
+  std::vector<Eigen::Vector3d> normal0_;  // and direction (0 for a degenerate face)
+  mutable std::vector<int> slot_;         // vertex -> its index in the rule being certified, or -1
   SoundMesh sound_;
   mutable MatrixX3d posed_;  // neutral but for the rule being sampled
 };
