@@ -30,7 +30,7 @@ std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eig
   if (it == rule.vertices.end()) return ends;
   const std::size_t i = static_cast<std::size_t>(it - rule.vertices.begin());
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
-  auto moved = [&](double value) {
+  auto moved = [&](double value) -> Eigen::Vector3d {
     return rule_effect(rule, feature_vertex, feature_point, value) - feature_point;
   };
   for (double value : {low, high}) {
