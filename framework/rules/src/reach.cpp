@@ -43,14 +43,14 @@ std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eig
       // its weight times the point's displacement, a face's area is affine in that displacement,
       // so along a path straight between borders it is least at a border or at the end, and a
       // face can fold on the way while it is sound at the end.
-      std::vector<double> borders{0.0};
+      std::vector<double> inside;  // the borders between 0 and the end, outward
       for (float b : rule.borders)
-        if (b * value > 0 && std::abs(b) < std::abs(value)) borders.push_back(b);
-      if (value < 0) std::reverse(borders.begin() + 1, borders.end());
-      borders.push_back(value);
-      Eigen::Vector3d before = Eigen::Vector3d::Zero(), at = moved(borders.size() > 2 ? borders[1] : value);
-      for (std::size_t j = 1; j + 1 < borders.size(); ++j) {
-        const Eigen::Vector3d next = moved(borders[j + 1]);
+        if (b * value > 0 && std::abs(b) < std::abs(value)) inside.push_back(b);
+      if (value < 0) std::reverse(inside.begin(), inside.end());
+      Eigen::Vector3d before = Eigen::Vector3d::Zero(),
+                      at = inside.empty() ? e.displacement : moved(inside[0]);
+      for (std::size_t j = 0; j < inside.size(); ++j) {
+        const Eigen::Vector3d next = j + 1 < inside.size() ? moved(inside[j + 1]) : e.displacement;
         const Eigen::Vector3d in = at - before, out = next - at;
         if (in.dot(out) < kPathStraight * in.norm() * out.norm()) {  // turned, or turned back
           ReachEnd turn;

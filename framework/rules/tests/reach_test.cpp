@@ -276,8 +276,8 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
 // The gates apply() reads first change nothing: random joints and triples (random reaches, some
 // FAPs in several of them), random frames (values inside, beyond and at the ends of the ranges, 0
 // and both signs), drawn back with the gates and without (a copy of the joints, not indexed), bit
-// for bit; and most frames' joints are passed over by their gates, so that this is not the
-// ungated path run twice.
+// for bit; many frames are drawn back and many left as they are, so that both ways through a gate
+// are compared.
 TEST(JointLimits, TheGatesChangeNothing) {
   std::mt19937 random(12);
   std::uniform_real_distribution<double> unit(0, 1);
