@@ -48,6 +48,105 @@ Eigen::Vector3d entry3(const Rule& rule, int slot, int k) {
 
 }  // namespace
 
+FoldCertifier::TurnAngles::TurnAngles(const Rule& rule, double low, double high)
+    : rule_(rule),
+      axis_(rule.axis.cast<double>().normalized()),
+      pivot_(rule.pivot.cast<double>()),
+      separable_(rule.separable()) {
+  const auto& b = rule.borders;
+  const int K = rule.intervals();
+  const int zero = static_cast<int>(std::find(b.begin(), b.end(), 0.0f) - b.begin());
+  values_ = {low, high};
+  for (float x : b)
+    if (x > low && x < high && x != 0) values_.push_back(x);
+  const std::size_t S = values_.size();
+  if (separable_) {
+    profile_turn_.assign(S, 0.0);
+    std::vector<double> coverage(static_cast<std::size_t>(K));
+    for (std::size_t j = 0; j < S; ++j) {
+      interval_coverage(rule, values_[j], coverage);
+      double size = 0;
+      for (int k = 0; k < K; ++k) {
+        profile_turn_[j] += coverage[static_cast<std::size_t>(k)] * rule.profile[static_cast<std::size_t>(k)];
+        size += std::abs(coverage[static_cast<std::size_t>(k)] * rule.profile[static_cast<std::size_t>(k)]);
+      }
+      most_turn_ = std::max(most_turn_, std::abs(profile_turn_[j]));
+      most_size_ = std::max(most_size_, size);
+    }
+    return;
+  }
+  // Each vertex's angle at each border outward from 0, then at each value (the outer intervals
+  // extended), as the neighbour test poses it.
+  const std::size_t n = rule.vertices.size();
+  angle_.assign(n * S, 0.0);
+  std::vector<double> at(static_cast<std::size_t>(K) + 1);
+  std::vector<int> interval(S);
+  for (std::size_t s = 0; s < S; ++s)
+    interval[s] = std::clamp(
+        static_cast<int>(std::upper_bound(b.begin(), b.end(), values_[s]) - b.begin()) - 1, 0, K - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    at[static_cast<std::size_t>(zero)] = 0;
+    for (int j = zero + 1; j <= K; ++j)
+      at[static_cast<std::size_t>(j)] =
+          at[static_cast<std::size_t>(j) - 1] + (double(b[j]) - b[j - 1]) * rule.entry(i, j - 1, 0);
+    for (int j = zero - 1; j >= 0; --j)
+      at[static_cast<std::size_t>(j)] =
+          at[static_cast<std::size_t>(j) + 1] - (double(b[j + 1]) - b[j]) * rule.entry(i, j, 0);
+    for (std::size_t s = 0; s < S; ++s) {
+      const int k = interval[s];
+      angle_[i * S + s] = at[static_cast<std::size_t>(k)] +
+                          (values_[s] - b[static_cast<std::size_t>(k)]) * rule.entry(i, k, 0);
+    }
+  }
+}
+
+double FoldCertifier::TurnAngles::rounding(const std::array<int, 3>& q) const {
+  // A separable rule's entry is its scale times the profile's rounded to float (a relative error of
+  // 2^-24 at most), and an angle sums them: off the scale times the profile's turn by at most that
+  // of the sum of their sizes, twice over for room.
+  const double scale =
+      std::max({std::abs(scale_of(q[0])), std::abs(scale_of(q[1])), std::abs(scale_of(q[2]))});
+  return 2 * 0x1p-24 * scale * most_size_;
+}
+
+double FoldCertifier::TurnAngles::radius(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d r = p - pivot_;
+  return (r - axis_ * axis_.dot(r)).norm();
+}
+
+FoldCertifier::TurnAngles::Offsets FoldCertifier::TurnAngles::offsets(const std::array<int, 3>& q) const {
+  Offsets o;
+  if (separable_) {  // angle = scale x the profile's turn: every difference is the scales' times it
+    const std::array<double, 3> scale{scale_of(q[0]), scale_of(q[1]), scale_of(q[2])};
+    const double mean = (scale[0] + scale[1] + scale[2]) / 3;
+    const double slack = rounding(q);
+    for (std::size_t k = 0; k < 3; ++k) o.off[k] = std::abs(scale[k] - mean) * most_turn_ + slack;
+    o.most_mean = std::abs(mean) * most_turn_ + slack;
+    return o;
+  }
+  for (std::size_t s = 0; s < values_.size(); ++s) {
+    const std::array<double, 3> a{angle(q[0], s), angle(q[1], s), angle(q[2], s)};
+    const double mean = (a[0] + a[1] + a[2]) / 3;
+    for (std::size_t k = 0; k < 3; ++k) o.off[k] = std::max(o.off[k], std::abs(a[k] - mean));
+    o.most_mean = std::max(o.most_mean, std::abs(mean));
+  }
+  return o;
+}
+
+double FoldCertifier::TurnAngles::apart(const std::array<int, 3>& f, const std::array<int, 3>& g) const {
+  auto mean = [&](const std::array<int, 3>& q, std::size_t s) {
+    return (angle(q[0], s) + angle(q[1], s) + angle(q[2], s)) / 3;
+  };
+  if (separable_) {
+    const double a = (scale_of(f[0]) + scale_of(f[1]) + scale_of(f[2])) / 3,
+                 b = (scale_of(g[0]) + scale_of(g[1]) + scale_of(g[2])) / 3;
+    return std::abs(a - b) * most_turn_ + rounding(f) + rounding(g);
+  }
+  double most = 0;
+  for (std::size_t s = 0; s < values_.size(); ++s) most = std::max(most, std::abs(mean(f, s) - mean(g, s)));
+  return most;
+}
+
 double first_crossing(double alpha, double beta, double gamma, double threshold, double length) {
   const double c = alpha - threshold;
   if (!(c > 0)) return 0;
@@ -92,6 +191,92 @@ FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral), sound_(neutr
                                                 : Eigen::Vector3d::Zero();
   }
   slot_.assign(static_cast<std::size_t>(nv), -1);
+  turn_.assign(static_cast<std::size_t>(nf), 0.0);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int g : sound_.neighbours(static_cast<int>(f)))
+      neighbour_angle_.push_back(std::acos(std::clamp(
+          normal0_[static_cast<std::size_t>(f)].dot(normal0_[static_cast<std::size_t>(g)]), -1.0, 1.0)));
+}
+
+double FoldCertifier::turn_bound(int f, double g1, double g2) const {
+  const double area = area0_[static_cast<std::size_t>(f)];
+  if (g1 == 0 && g2 == 0) return 0;
+  const double e1 = (mesh_.V.row(mesh_.F(f, 1)) - mesh_.V.row(mesh_.F(f, 0))).norm(),
+               e2 = (mesh_.V.row(mesh_.F(f, 2)) - mesh_.V.row(mesh_.F(f, 0))).norm();
+  const double change = e1 * g2 + g1 * e2 + g1 * g2;
+  return area > 0 && change < area ? std::asin(change / area) : std::numbers::pi;
+}
+
+bool FoldCertifier::keeps_neighbours(int f, const std::vector<double>& turn) const {
+  return keeps_neighbours(f, turn, [](int, int) { return 0.0; });
+}
+
+template <class Apart>
+bool FoldCertifier::keeps_neighbours(int f, const std::vector<double>& turn, Apart apart) const {
+  if (sound_.left_out(f)) return true;  // the test passes over it
+  const std::span<const int> around = sound_.neighbours(f);
+  const double* angle = neighbour_angle_.data() + (around.data() - sound_.neighbours(0).data());
+  const double own = turn[static_cast<std::size_t>(f)];
+  double least = 0;
+  for (std::size_t q = 0; q < around.size(); ++q) {
+    const auto g = static_cast<std::size_t>(around[q]);
+    // A neighbour degenerate at neutral has no normal to widen: anything, once moved.
+    least += area0_[g] > 0
+                 ? std::cos(std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q])))
+             : turn[g] > 0 ? -1.0
+                           : 0.0;
+  }
+  return least > kBoundSlack;
+}
+
+std::vector<int> FoldCertifier::may_fold(const Rule& rule, const std::vector<int>& faces,
+                                         const std::vector<int>& tested, const CertifiedRange& range) const {
+  if (rule.kind != RuleKind::displacement) return may_fold_turning(rule, faces, tested, range);
+  for (int f : faces) {
+    const std::array<int, 3> slot{slot_[static_cast<std::size_t>(mesh_.F(f, 0))],
+                                  slot_[static_cast<std::size_t>(mesh_.F(f, 1))],
+                                  slot_[static_cast<std::size_t>(mesh_.F(f, 2))]};
+    double t = 0;
+    for (double end : {range.low, range.high}) {
+      const FaceBound b = face_bound(rule, mesh_, f, slot, end);
+      t = std::max(t, turn_bound(f, b.c1, b.c2));
+    }
+    turn_[static_cast<std::size_t>(f)] = t;
+  }
+  std::vector<int> out;
+  for (int f : tested)
+    if (!keeps_neighbours(f, turn_)) out.push_back(f);
+  for (int f : faces) turn_[static_cast<std::size_t>(f)] = 0;
+  return out;
+}
+
+std::vector<int> FoldCertifier::may_fold_turning(const Rule& rule, const std::vector<int>& faces,
+                                                 const std::vector<int>& tested,
+                                                 const CertifiedRange& range) const {
+  const TurnAngles angles(rule, range.low, range.high);
+  for (int f : faces) turn_[static_cast<std::size_t>(f)] = face_turn(angles, f).turn;
+  auto apart = [&](int f, int g) { return angles.apart(corners(f), corners(g)); };
+  std::vector<int> out;
+  for (int f : tested)
+    if (!keeps_neighbours(f, turn_, apart)) out.push_back(f);
+  for (int f : faces) turn_[static_cast<std::size_t>(f)] = 0;
+  return out;
+}
+
+std::array<int, 3> FoldCertifier::corners(int f) const {
+  return {slot_[static_cast<std::size_t>(mesh_.F(f, 0))], slot_[static_cast<std::size_t>(mesh_.F(f, 1))],
+          slot_[static_cast<std::size_t>(mesh_.F(f, 2))]};
+}
+
+FoldCertifier::FaceTurn FoldCertifier::face_turn(const TurnAngles& angles, int f) const {
+  const std::array<int, 3> q = corners(f);
+  std::array<double, 3> radius{};
+  for (std::size_t k = 0; k < 3; ++k)
+    radius[k] = angles.radius(mesh_.V.row(mesh_.F(f, static_cast<Eigen::Index>(k))).transpose());
+  const TurnAngles::Offsets o = angles.offsets(q);
+  return {
+      turn_bound(f, o.off[1] * radius[1] + o.off[0] * radius[0], o.off[2] * radius[2] + o.off[0] * radius[0]),
+      o.most_mean};
 }
 
 void FoldCertifier::touched(const Rule& rule, std::vector<int>& faces) const {
@@ -107,6 +292,53 @@ void FoldCertifier::touched(const Rule& rule, std::vector<int>& faces) const {
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
 }
 
+FaceBound face_bound(const Rule& rule, const Mesh& mesh, int f, const std::array<int, 3>& slot, double end) {
+  FaceBound out;
+  if (end == 0) return out;
+  const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
+                        c = mesh.V.row(mesh.F(f, 2));
+  const Eigen::Vector3d E1 = b - a, E2 = c - a, cross = E1.cross(E2);
+  const double A0 = cross.norm();
+  const Eigen::Vector3d n0 = A0 > 0 ? Eigen::Vector3d(cross / A0) : Eigen::Vector3d::Zero();
+  auto rate = [&](int k) {  // G1's and G2's change per unit value in interval k
+    std::array<Eigen::Vector3d, 3> e;
+    for (std::size_t i = 0; i < 3; ++i)
+      e[i] = slot[i] < 0 ? Eigen::Vector3d::Zero()
+                         : Eigen::Vector3d(rule.entry(static_cast<std::size_t>(slot[i]), k, 0),
+                                           rule.entry(static_cast<std::size_t>(slot[i]), k, 1),
+                                           rule.entry(static_cast<std::size_t>(slot[i]), k, 2));
+    return std::array<Eigen::Vector3d, 2>{e[1] - e[0], e[2] - e[0]};
+  };
+  auto across = [&](const Eigen::Vector3d& x) { return (x - n0 * n0.dot(x)).norm(); };
+  Eigen::Vector3d g1 = Eigen::Vector3d::Zero(), g2 = Eigen::Vector3d::Zero();
+  double least = A0;
+  const auto& borders = rule.borders;
+  const int K = rule.intervals(), side = end > 0 ? 1 : -1;
+  const int zero = static_cast<int>(std::find(borders.begin(), borders.end(), 0.0f) - borders.begin());
+  for (int k = side > 0 ? zero : zero - 1; k >= 0 && k < K; k += side) {
+    // The interval's part on the way to `end`, outward from 0: [from, to], the outer ones unbounded.
+    const double from = borders[static_cast<std::size_t>(side > 0 ? k : k + 1)];
+    if (from * side >= end * side) break;
+    const double to =
+        side > 0 ? (k == K - 1 ? end : std::min<double>(borders[static_cast<std::size_t>(k) + 1], end))
+                 : (k == 0 ? end : std::max<double>(borders[static_cast<std::size_t>(k)], end));
+    const double L = std::abs(to - from);
+    auto [r1, r2] = rate(k);
+    r1 *= side, r2 *= side;
+    const Eigen::Vector3d p1 = E1 + g1, p2 = E2 + g2;
+    const double alpha = n0.dot(p1.cross(p2)), beta = n0.dot(p1.cross(r2) + r1.cross(p2)),
+                 gamma = n0.dot(r1.cross(r2));
+    least = std::min({least, alpha, alpha + beta * L + gamma * L * L});
+    if (gamma > 0 && -beta > 0 && -beta < 2 * gamma * L)
+      least = std::min(least, alpha - beta * beta / (4 * gamma));
+    g1 += L * r1, g2 += L * r2;
+    out.t1 = std::max(out.t1, across(g1)), out.t2 = std::max(out.t2, across(g2));
+    out.c1 = std::max(out.c1, g1.norm()), out.c2 = std::max(out.c2, g2.norm());
+  }
+  out.drop = std::min(0.0, least - A0);
+  return out;
+}
+
 CertifiedRange FoldCertifier::certify(const Rule& rule, double search_low, double search_high,
                                       const FoldOptions& options) const {
   std::vector<int> faces;
@@ -114,14 +346,19 @@ CertifiedRange FoldCertifier::certify(const Rule& rule, double search_low, doubl
   CertifiedRange r = rule.kind == RuleKind::displacement
                          ? certify_displacement(rule, faces, search_low, search_high, options.margin)
                          : certify_rotation(rule, faces, search_low, search_high, options);
-  neighbour_test(rule, faces, options, r);
+  if (options.neighbour_samples > 0 && !faces.empty()) {
+    // The neighbour test samples only the faces the rule's bounds over the range found leave room
+    // to fold.
+    const std::vector<int> tested = may_fold(rule, faces, sound_.with_neighbours(faces), r);
+    neighbour_test(rule, tested, options, r);
+  }
   for (int v : rule.vertices) slot_[static_cast<std::size_t>(v)] = -1;
   return r;
 }
 
-void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& faces,
+void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tested,
                                    const FoldOptions& options, CertifiedRange& range) const {
-  if (faces.empty() || options.neighbour_samples <= 0) return;
+  if (tested.empty() || options.neighbour_samples <= 0) return;
   // Each vertex's effect at each border, once (e = entries a vertex: 3 for a displacement, 1 for
   // an angle): at value F in interval k (the outer ones extended) it is at[k] + (F - b_k) slope_k,
   // one step a vertex for each of the many poses below.
@@ -143,12 +380,26 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& fac
             effect_row(j + 1)[i * e + c] - (double(b[j + 1]) - b[j]) * rule.entry(i, j, c);
   // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
+  // The rule's vertices the test reads: those of the tested faces and of their neighbours.
+  std::vector<char> read(n, 0);
+  auto mark = [&](int f) {
+    for (int k = 0; k < 3; ++k)
+      if (const int q = slot_[static_cast<std::size_t>(mesh_.F(f, k))]; q >= 0)
+        read[static_cast<std::size_t>(q)] = 1;
+  };
+  for (int f : tested) {
+    mark(f);
+    for (int g : sound_.neighbours(f)) mark(g);
+  }
+  std::vector<std::size_t> posed;
+  for (std::size_t i = 0; i < n; ++i)
+    if (read[i]) posed.push_back(i);
   auto pose = [&](double F) {
     const int k =
         std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), F) - b.begin()) - 1, 0, K - 1);
     const double offset = F - b[static_cast<std::size_t>(k)];
     const double* base = effect_row(k);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i : posed) {
       const int v = rule.vertices[i];
       const Eigen::Vector3d p = mesh_.V.row(v).transpose();
       if (e == 3) {
@@ -162,7 +413,6 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& fac
       }
     }
   };
-  const std::vector<int> tested = sound_.with_neighbours(faces);
   auto folds_at = [&](double F) {
     pose(F);
     return sound_.folds(posed_, tested) > 0;
@@ -193,17 +443,25 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& fac
       break;
     }
   }
-  for (int v : rule.vertices) posed_.row(v) = mesh_.V.row(v);
+  for (std::size_t i : posed) posed_.row(rule.vertices[i]) = mesh_.V.row(rule.vertices[i]);
 }
 
 CertifiedRange FoldCertifier::certify(const Rule& rule, const std::vector<int>& faces, double search_low,
                                       double search_high, const FoldOptions& options) const {
+  const std::vector<int> tested =
+      options.neighbour_samples > 0 ? sound_.with_neighbours(faces) : std::vector<int>{};
+  return certify(rule, faces, tested, search_low, search_high, options);
+}
+
+CertifiedRange FoldCertifier::certify(const Rule& rule, const std::vector<int>& faces,
+                                      const std::vector<int>& tested, double search_low, double search_high,
+                                      const FoldOptions& options) const {
   for (std::size_t i = 0; i < rule.vertices.size(); ++i)
     slot_[static_cast<std::size_t>(rule.vertices[i])] = static_cast<int>(i);
   CertifiedRange r = rule.kind == RuleKind::displacement
                          ? certify_displacement(rule, faces, search_low, search_high, options.margin)
                          : certify_rotation(rule, faces, search_low, search_high, options);
-  neighbour_test(rule, faces, options, r);
+  neighbour_test(rule, tested, options, r);
   for (int v : rule.vertices) slot_[static_cast<std::size_t>(v)] = -1;
   return r;
 }
@@ -275,6 +533,21 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
       }
     if (!rigid && cross0_[static_cast<std::size_t>(f)].norm() > 0) bending.push_back(f);
   }
+  // Nor those the turn's bounds over the search keep (TurnAngles): a face whose edges change from
+  // its rigid turn by at most `change` keeps at least |c0| - change of its area against its normal
+  // turned with it, and turns from its neutral normal by at most its largest mean angle and
+  // asin(change / |c0|).
+  {
+    const TurnAngles angles(rule, search_low, search_high);
+    std::erase_if(bending, [&](int f) {
+      const FaceTurn t = face_turn(angles, f);
+      const double area = area0_[static_cast<std::size_t>(f)];
+      // turn = asin(change / |c0|) (pi where change reaches |c0|).
+      const double kept = t.turn < std::numbers::pi / 2 ? area * (1 - std::sin(t.turn)) : 0.0;
+      return kept > (options.margin + kBoundSlack) * area &&
+             t.most_mean + t.turn < std::acos(kTurnCosine) - kBoundSlack;
+    });
+  }
   // The rule's vertices the bending faces use, and their angles at one value.
   std::vector<int> slots;
   for (int f : bending)
@@ -283,6 +556,22 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
   std::sort(slots.begin(), slots.end());
   slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
   std::vector<double> angle(rule.vertices.size(), 0.0);
+  // Each vertex's place at the value sampled, turned once for all the faces it is a corner of: the
+  // rule's vertices by their angles (`placed`), the bending faces' other corners by none (`still`,
+  // once); each bending face's corners point into them.
+  std::vector<Eigen::Vector3d> placed(rule.vertices.size(), Eigen::Vector3d::Zero()), still;
+  std::vector<std::array<int, 3>> corner(bending.size());  // q >= 0: placed[q]; q < 0: still[-1 - q]
+  for (std::size_t i = 0; i < bending.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh_.F(bending[i], k), q = slot_[static_cast<std::size_t>(v)];
+      if (q >= 0) {
+        corner[i][static_cast<std::size_t>(k)] = q;
+        continue;
+      }
+      const Eigen::Vector3d p = mesh_.V.row(v).transpose();
+      still.push_back(pivot + Eigen::AngleAxisd(0.0, axis) * (p - pivot));
+      corner[i][static_cast<std::size_t>(k)] = -static_cast<int>(still.size());
+    }
   // Whether every bending face keeps its margin at value F; the first that does not, or -1.
   auto failing = [&](double F) {
     interval_coverage(rule, F, coverage);
@@ -292,26 +581,34 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
         turn += coverage[static_cast<std::size_t>(k)] * rule.profile[static_cast<std::size_t>(k)];
       for (int q : slots) angle[static_cast<std::size_t>(q)] = turn * rule.table[static_cast<std::size_t>(q)];
     } else {
+      // The intervals F covers (the others add nothing: 0 times an entry, exactly).
+      int first = 0, last = rule.intervals();
+      while (first < last && coverage[static_cast<std::size_t>(first)] == 0) ++first;
+      while (last > first && coverage[static_cast<std::size_t>(last) - 1] == 0) --last;
       for (int q : slots) {
         double a = 0;
-        for (int k = 0; k < rule.intervals(); ++k)
+        for (int k = first; k < last; ++k)
           a += coverage[static_cast<std::size_t>(k)] * rule.entry(static_cast<std::size_t>(q), k, 0);
         angle[static_cast<std::size_t>(q)] = a;
       }
     }
-    for (int f : bending) {
+    for (int q : slots) {
+      const Eigen::Vector3d p = mesh_.V.row(rule.vertices[static_cast<std::size_t>(q)]).transpose();
+      placed[static_cast<std::size_t>(q)] =
+          pivot + Eigen::AngleAxisd(angle[static_cast<std::size_t>(q)], axis) * (p - pivot);
+    }
+    for (std::size_t i = 0; i < bending.size(); ++i) {
+      const int f = bending[i];
       const Eigen::Vector3d& c0 = cross0_[static_cast<std::size_t>(f)];
-      std::array<Eigen::Vector3d, 3> P;
+      std::array<const Eigen::Vector3d*, 3> P{};
       double mean = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int v = mesh_.F(f, k), q = slot_[static_cast<std::size_t>(v)];
-        const double a = q < 0 ? 0.0 : angle[static_cast<std::size_t>(q)];
-        mean += a / 3;
-        const Eigen::Vector3d p = mesh_.V.row(v).transpose();
-        P[static_cast<std::size_t>(k)] = pivot + Eigen::AngleAxisd(a, axis) * (p - pivot);
+      for (std::size_t k = 0; k < 3; ++k) {
+        const int q = corner[i][k];
+        mean += (q < 0 ? 0.0 : angle[static_cast<std::size_t>(q)]) / 3;
+        P[k] = q < 0 ? &still[static_cast<std::size_t>(-1 - q)] : &placed[static_cast<std::size_t>(q)];
       }
       const Eigen::Vector3d n = Eigen::AngleAxisd(mean, axis) * c0.normalized();
-      const Eigen::Vector3d cross = (P[1] - P[0]).cross(P[2] - P[0]);
+      const Eigen::Vector3d cross = (*P[1] - *P[0]).cross(*P[2] - *P[0]);
       // Its margin against its normal turned with it, and its normal within 75 degrees of where it
       // was at neutral (head-room for the head's turn and the FAPs sent with it).
       if (n.dot(cross) <= options.margin * c0.norm() ||

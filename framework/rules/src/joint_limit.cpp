@@ -270,18 +270,59 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     const WorkingRange& w = working_range(n);
     return positive ? w.high : w.low;
   };
+  // Per FAP, per face it moves (parallel to faces[n]) and side (low, high): the face's bounds over
+  // that side of the working range (FaceBound). A joint's ray reads a face only where these leave
+  // it room to fold, whatever the ray (below).
+  std::array<std::vector<std::array<FaceBound, 2>>, kFapCount + 1> bounds;
+  {
+    std::vector<int> slot(static_cast<std::size_t>(mesh.V.rows()), -1);
+    for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
+      const Rule* r = of[static_cast<std::size_t>(n)];
+      if (!r) continue;
+      for (std::size_t i = 0; i < r->vertices.size(); ++i)
+        slot[static_cast<std::size_t>(r->vertices[i])] = int(i);
+      auto& b = bounds[static_cast<std::size_t>(n)];
+      for (int f : faces[static_cast<std::size_t>(n)]) {
+        const std::array<int, 3> s{slot[static_cast<std::size_t>(mesh.F(f, 0))],
+                                   slot[static_cast<std::size_t>(mesh.F(f, 1))],
+                                   slot[static_cast<std::size_t>(mesh.F(f, 2))]};
+        b.push_back(
+            {face_bound(*r, mesh, f, s, end_of(n, false)), face_bound(*r, mesh, f, s, end_of(n, true))});
+      }
+      for (int v : r->vertices) slot[static_cast<std::size_t>(v)] = -1;
+    }
+  }
+  // The neutral faces' doubled areas.
+  const std::size_t nf = static_cast<std::size_t>(mesh.F.rows());
+  std::vector<double> area0(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto i = static_cast<Eigen::Index>(f);
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(i, 0)), b = mesh.V.row(mesh.F(i, 1)),
+                          c = mesh.V.row(mesh.F(i, 2));
+    area0[f] = (b - a).cross(c - a).norm();
+  }
   // What FAPs can fold together and not fewer of them: the faces all of them move; and the
   // vertices the ray must move, those of the faces two edge-rings out: the neighbour test reads
   // the common faces' neighbours, and each of those its own neighbours' normals (a ray that moved
   // only the common faces' vertices left that ring at neutral, a crease that folded nothing in the
   // animator but drew the pair back: the upper lid with the mid brow at 9% of their range).
-  const SoundMesh sound(mesh);
+  const SoundMesh& sound = certifier.sound();
   std::vector<int> common, scratch;
   std::vector<std::int32_t> keep;
   RayPlan plan;
   std::array<const Rule*, 3> rs{};
   // A pair's rays are read by the neighbour test too (the two rings); a triple's by the area
   // alone, which reads the common faces' vertices only.
+  // Per FAP of the joint being read, its bounds of each face in `ring` (nullptr: the FAP moves none of
+  // its vertices), ring listing the common faces (a triple) or those and two rings of their
+  // neighbours (a pair: the faces the neighbour test reads and their neighbours, whose turns it
+  // reads); ring_index: a face's place in ring (-1: none).
+  std::vector<int> ring, tested_all;
+  std::array<std::vector<const std::array<FaceBound, 2>*>, 3> ring_bounds;
+  std::vector<int> ring_index(nf, -1);
+  std::vector<int> common_at;  // each common face's place in ring
+  bool planned = false;
+  int narrowed = -1;  // the quadrant or octant `narrow` last read, in this joint
   auto gather = [&](std::span<const int> faps) {
     common = faces[static_cast<std::size_t>(faps[0])];
     for (std::size_t i = 1; i < faps.size(); ++i) {
@@ -290,23 +331,131 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       std::set_intersection(common.begin(), common.end(), fi.begin(), fi.end(), std::back_inserter(scratch));
       common.swap(scratch);
     }
+    for (int f : ring) ring_index[static_cast<std::size_t>(f)] = -1;
+    tested_all = faps.size() == 2 ? sound.with_neighbours(common) : std::vector<int>{};
+    ring = faps.size() == 2 ? sound.with_neighbours(tested_all) : common;
+    for (std::size_t j = 0; j < ring.size(); ++j)
+      ring_index[static_cast<std::size_t>(ring[j])] = static_cast<int>(j);
+    common_at.clear();
+    for (int f : common) common_at.push_back(ring_index[static_cast<std::size_t>(f)]);
+    for (std::size_t i = 0; i < faps.size(); ++i) {
+      const auto n = static_cast<std::size_t>(faps[i]);
+      rs[i] = of[n];
+      // Both lists sorted: one walk.
+      auto& out = ring_bounds[i];
+      out.assign(ring.size(), nullptr);
+      const auto& list = faces[n];
+      for (std::size_t j = 0, k = 0; j < ring.size() && k < list.size();) {
+        if (ring[j] == list[k])
+          out[j++] = &bounds[n][k++];
+        else
+          ring[j] < list[k] ? ++j : ++k;
+      }
+    }
+    planned = false;
+    narrowed = -1;
+    return !common.empty();
+  };
+  // The ray's plan, made for the first ray of a joint that the bounds leave a face to read.
+  auto plan_for = [&](std::span<const int> faps) {
+    if (planned) return;
     keep.clear();
-    for (int f : faps.size() == 2 ? sound.with_neighbours(sound.with_neighbours(common)) : common)
+    for (int f : ring)
       for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
     std::sort(keep.begin(), keep.end());
     keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
-    for (std::size_t i = 0; i < faps.size(); ++i) rs[i] = of[static_cast<std::size_t>(faps[i])];
     plan = plan_ray(std::span<const Rule* const>(rs.data(), faps.size()), &keep);
-    return !common.empty();
+    planned = true;
+  };
+  // The faces of a quadrant or octant (each FAP's side: bit i of `sides` set for the high side of
+  // FAP i) that the bounds leave room to fold, whatever the values in it: those its rays must read.
+  // The area: the neutral area plus each FAP's least change of it alone, less the cross terms'
+  // largest size, above the margin leaves none. The neighbour test (pairs): each face's normal
+  // turns from its neutral one by at most asin(|change of E1 x E2| / |E1 x E2|), that change at
+  // most |E1| G2 + G1 |E2| + G1 G2 with G1, G2 the FAPs' largest changes of the edges summed; a face
+  // whose neighbours' normals, each that far turned and it as well, cannot oppose its own cannot
+  // fold by the test (FoldCertifier::keeps_neighbours). Both hold with room far above rounding
+  // (kBoundSlack): a face they leave out is one the ray would pass.
+  const double margin = FoldOptions{}.margin;
+  std::vector<int> area_faces, tested_faces;
+  std::vector<double> turn(nf, 0.0);  // per face: the bound on its normal's turn (0 but in ring)
+  bool cut = false;                   // whether `part` is the plan's part for the quadrant or octant narrowed
+  auto narrow = [&](std::size_t count, int sides) {
+    if (sides == narrowed) return;
+    narrowed = sides;
+    cut = false;
+    auto side = [&](std::size_t i) { return (sides >> i) & 1; };
+    area_faces.clear();
+    for (std::size_t c = 0; c < common.size(); ++c) {
+      const int f = common[c];
+      const double A0 = area0[static_cast<std::size_t>(f)];
+      if (!(A0 > 0)) continue;  // the certificate passes over a degenerate face
+      const auto j = static_cast<std::size_t>(common_at[c]);
+      double least = A0;
+      for (std::size_t i = 0; i < count; ++i) least += (*ring_bounds[i][j])[side(i)].drop;
+      for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t k = 0; k < count; ++k)
+          if (i != k) least -= (*ring_bounds[i][j])[side(i)].t1 * (*ring_bounds[k][j])[side(k)].t2;
+      if (!(least > (margin + kBoundSlack) * A0)) area_faces.push_back(f);
+    }
+    tested_faces.clear();
+    if (tested_all.empty()) return;
+    for (std::size_t j = 0; j < ring.size(); ++j) {
+      double G1 = 0, G2 = 0;
+      for (std::size_t i = 0; i < count; ++i)
+        if (const auto* b = ring_bounds[i][j]) G1 += (*b)[side(i)].c1, G2 += (*b)[side(i)].c2;
+      turn[static_cast<std::size_t>(ring[j])] = certifier.turn_bound(ring[j], G1, G2);
+    }
+    for (int f : tested_all)
+      if (!certifier.keeps_neighbours(f, turn)) tested_faces.push_back(f);
+    for (int f : ring) turn[static_cast<std::size_t>(f)] = 0;
+  };
+  // The part of the joint's plan its quadrant's or octant's rays must move: the vertices of the
+  // faces whose area they read and of those whose neighbour test they read and their neighbours.
+  RayPlan part;
+  std::vector<char> used(static_cast<std::size_t>(mesh.V.rows()), 0);
+  std::vector<std::int32_t> part_at;  // each plan vertex's place in part (-1: none)
+  auto cut_plan = [&] {
+    if (cut) return;
+    cut = true;
+    const std::vector<int> read =
+        tested_faces.empty() ? std::vector<int>{} : sound.with_neighbours(tested_faces);
+    auto mark = [&](char to) {
+      for (const std::vector<int>* list : {static_cast<const std::vector<int>*>(&area_faces), &read})
+        for (int f : *list)
+          for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(mesh.F(f, k))] = to;
+    };
+    mark(1);
+    part.vertices.clear();
+    part_at.assign(plan.vertices.size(), -1);
+    for (std::size_t j = 0; j < plan.vertices.size(); ++j)
+      if (used[static_cast<std::size_t>(plan.vertices[j])]) {
+        part_at[j] = static_cast<std::int32_t>(part.vertices.size());
+        part.vertices.push_back(plan.vertices[j]);
+      }
+    part.places.resize(plan.places.size());
+    for (std::size_t i = 0; i < plan.places.size(); ++i) {
+      part.places[i].clear();
+      for (const auto& [q, at] : plan.places[i])
+        if (part_at[at] >= 0) part.places[i].emplace_back(q, static_cast<std::size_t>(part_at[at]));
+    }
+    mark(0);
   };
   // How far out along the ray t * ends (t in [0, 1]) the FAPs' rules together keep those faces.
   auto reach = [&](std::span<const int> faps, std::span<const double> ends) {
-    const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, plan);
+    int sides = 0;
+    for (std::size_t i = 0; i < faps.size(); ++i) sides |= (ends[i] > 0 ? 1 : 0) << i;
+    narrow(faps.size(), sides);
+    if (area_faces.empty() && tested_faces.empty()) return 1.0f;
+    plan_for(faps);
+    cut_plan();
+    const Rule ray = along_ray(std::span<const Rule* const>(rs.data(), faps.size()), ends, part);
     FoldOptions options;
     // A pair's ray is a short path, and there are many: 4 samples of the neighbour test. A
     // triple's rays, four an octant, are read by the area alone.
     options.neighbour_samples = faps.size() == 2 ? 4 : 0;
-    return static_cast<float>(std::clamp(certifier.certify(ray, common, 0, 1, options).high, 0.0, 1.0));
+    return static_cast<float>(
+        std::clamp(certifier.certify(ray, area_faces, tested_faces, 0, 1, options).high, 0.0, 1.0));
   };
 
   std::array<std::array<bool, kFapCount + 1>, kFapCount + 1> meets{}, limited{};

@@ -222,5 +222,85 @@ TEST(FoldCertificate, TheNeighbourTestNarrowsWhatTheAreaAllows) {
   EXPECT_GT(folds_at(1.05 * both.high), 0);
 }
 
+// The bounds that spare the certificate's sampling (fold_certificate.hpp, TurnAngles) hold for a
+// turn's every value: a rule turning each vertex of a jittered grid by its own random angle per
+// interval about a slanted axis, and a separable one (a scale per vertex times a profile), posed at
+// random values of the range and at its borders: each face's normal lies within turn_bound of the
+// offsets of its neutral normal turned by its mean angle, its mean angle within the largest, and
+// two neighbours' mean angles within `apart`. Many faces bend (so the bounds are not met by a rigid
+// turn) and many bounds leave a face room to spare (so they are not vacuous).
+TEST(FoldCertificate, TheTurnBoundsHoldForEveryValue) {
+  const Mesh m = grid(8, 1, 0.2, 3);
+  const FoldCertifier certifier(m);
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> unit(0, 1), centred(-1, 1);
+  for (const bool separable : {false, true}) {
+    Rule r;
+    r.kind = RuleKind::rotation;
+    r.axis = Eigen::Vector3f(0.3f, 1.0f, 0.2f).normalized();
+    r.pivot = Eigen::Vector3f(0.5f, 0.4f, -0.8f);
+    r.borders = {-50, -20, 0, 30, 80};
+    const std::size_t nv = static_cast<std::size_t>(m.V.rows());
+    for (std::size_t v = 0; v < nv; ++v) r.vertices.push_back(static_cast<int>(v));
+    if (separable) {
+      r.profile = {0.004f, 0.002f, 0.003f, 0.001f};
+      for (std::size_t v = 0; v < nv; ++v)
+        r.table.push_back(static_cast<float>(0.6 + 0.4 * m.V(Eigen::Index(v), 0) + 0.02 * centred(random)));
+    } else {
+      // Smooth across the grid (a slope per interval scaled by a ramp in x), with a little noise.
+      for (std::size_t v = 0; v < nv; ++v)
+        for (double slope : {0.004, 0.002, 0.003, 0.001})
+          r.table.push_back(
+              static_cast<float>(slope * (0.6 + 0.4 * m.V(Eigen::Index(v), 0) + 0.02 * centred(random))));
+    }
+    const double low = -70, high = 100;
+    const FoldCertifier::TurnAngles angles(r, low, high);
+    const SoundMesh& sound = certifier.sound();
+    auto corners = [&](Eigen::Index f) { return std::array<int, 3>{m.F(f, 0), m.F(f, 1), m.F(f, 2)}; };
+    std::vector<double> values{low, high, -50, -20, 30, 80};  // the ends and the borders
+    for (int s = 0; s < 60; ++s) values.push_back(low + (high - low) * unit(random));
+    int bending = 0, spare = 0;
+    std::vector<double> coverage(static_cast<std::size_t>(r.intervals()));
+    for (double F : values) {
+      MatrixX3d P = m.V;
+      apply_rule_reference(r, F, P);
+      interval_coverage(r, F, coverage);
+      auto angle_of = [&](int v) {
+        double a = 0;
+        for (int k = 0; k < r.intervals(); ++k) a += coverage[std::size_t(k)] * r.entry(std::size_t(v), k, 0);
+        return a;
+      };
+      auto mean_of = [&](Eigen::Index f) {
+        return (angle_of(m.F(f, 0)) + angle_of(m.F(f, 1)) + angle_of(m.F(f, 2))) / 3;
+      };
+      const Eigen::Vector3d axis = r.axis.cast<double>().normalized();
+      for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+        auto cross = [&](const MatrixX3d& V) -> Eigen::Vector3d {
+          const Eigen::Vector3d a = V.row(m.F(f, 0)), b = V.row(m.F(f, 1)), c = V.row(m.F(f, 2));
+          return (b - a).cross(c - a);
+        };
+        const FoldCertifier::TurnAngles::Offsets o = angles.offsets(corners(f));
+        std::array<double, 3> radius{};
+        for (std::size_t k = 0; k < 3; ++k)
+          radius[k] = angles.radius(m.V.row(m.F(f, Eigen::Index(k))).transpose());
+        const double turn = certifier.turn_bound(int(f), o.off[1] * radius[1] + o.off[0] * radius[0],
+                                                 o.off[2] * radius[2] + o.off[0] * radius[0]);
+        const double mean = mean_of(f);
+        const Eigen::Vector3d rigid = Eigen::AngleAxisd(mean, axis) * cross(m.V).normalized();
+        const double off = std::acos(std::clamp(rigid.dot(cross(P).normalized()), -1.0, 1.0));
+        ASSERT_LE(off, turn + 1e-9) << "face " << f << " value " << F;
+        ASSERT_LE(std::abs(mean), o.most_mean + 1e-12) << "face " << f << " value " << F;
+        bending += off > 1e-4;
+        spare += turn < 0.5;
+        for (int g : sound.neighbours(int(f)))
+          ASSERT_LE(std::abs(mean - mean_of(g)), angles.apart(corners(f), corners(g)) + 1e-12)
+              << "faces " << f << ", " << g << " value " << F;
+      }
+    }
+    EXPECT_GT(bending, 1000) << "separable " << separable;
+    EXPECT_GT(spare, 1000) << "separable " << separable;
+  }
+}
+
 }  // namespace
 }  // namespace fae

@@ -3,6 +3,7 @@
 #include "fae/rules/reach.hpp"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grid.hpp"
 
@@ -271,6 +272,92 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
     apply_rule_reference(ray, t, got);
     EXPECT_LT((want - got).cwiseAbs().maxCoeff(), 1e-6) << "t " << t;
   }
+}
+
+// The joints' face bounds hold whatever the FAPs do together: three rules of random directions per
+// vertex and interval (so that no face moves along one line) on a jittered grid, each on a random
+// side up to an end inside or beyond its borders, sent together at random values of those sides:
+// every face keeps at least its neutral area plus the rules' drops less the cross terms, and its
+// E1 x E2 changes by no more than the bound on its change. Each rule alone reaches its drop (the
+// least area sampled finely is within rounding of the drop's least), and many drops are deep, so
+// the bounds are not met by being loose.
+TEST(JointLimits, TheFaceBoundsHoldForAnyValuesSentTogether) {
+  const Mesh m = grid(8, 1, 0.2, 7);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0, 1), centred(-1, 1);
+  const std::size_t nv = static_cast<std::size_t>(m.V.rows());
+  std::array<Rule, 3> rules;
+  for (Rule& r : rules) {
+    r.borders = {-60, -20, 0, 30, 80};
+    for (std::size_t v = 0; v < nv; ++v)
+      if (unit(random) < 0.8) r.vertices.push_back(static_cast<int>(v));
+    for (std::size_t i = 0; i < r.vertices.size() * 4 * 3; ++i)
+      r.table.push_back(static_cast<float>(0.0012 * centred(random)));
+  }
+  auto slots = [&](const Rule& r, int f) {
+    std::array<int, 3> s{};
+    for (int k = 0; k < 3; ++k) {
+      const auto it = std::find(r.vertices.begin(), r.vertices.end(), m.F(f, k));
+      s[std::size_t(k)] = it == r.vertices.end() ? -1 : static_cast<int>(it - r.vertices.begin());
+    }
+    return s;
+  };
+  auto cross_of = [&](const MatrixX3d& P, int f) -> Eigen::Vector3d {
+    const Eigen::Vector3d a = P.row(m.F(f, 0)), b = P.row(m.F(f, 1)), c = P.row(m.F(f, 2));
+    return (b - a).cross(c - a);
+  };
+  int deep = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const int face = static_cast<int>(f);
+    const Eigen::Vector3d c0 = cross_of(m.V, face), n0 = c0.normalized();
+    const double A0 = c0.norm();
+    const Eigen::Vector3d E1 = m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0)),
+                          E2 = m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0));
+    for (int trial = 0; trial < 8; ++trial) {
+      std::array<double, 3> end{};
+      std::array<FaceBound, 3> b;
+      for (std::size_t i = 0; i < 3; ++i) {
+        end[i] = trial & (1 << i) ? 50.0 + 60 * unit(random) : -(10.0 + 70 * unit(random));
+        b[i] = face_bound(rules[i], m, face, slots(rules[i], face), end[i]);
+      }
+      if (trial == 0) {  // each rule alone reaches its drop
+        for (std::size_t i = 0; i < 3; ++i) {
+          // Finely, and at the borders (where the area's slope turns).
+          std::vector<double> values;
+          for (int s = 0; s <= 4000; ++s) values.push_back(end[i] * s / 4000);
+          for (float border : rules[i].borders)
+            if (border * end[i] > 0 && std::abs(border) < std::abs(end[i])) values.push_back(border);
+          double least = A0;
+          for (double value : values) {
+            MatrixX3d P = m.V;
+            apply_rule_reference(rules[i], value, P);
+            least = std::min(least, n0.dot(cross_of(P, face)));
+          }
+          EXPECT_NEAR(least - A0, b[i].drop, 1e-6 * A0) << "face " << face << " rule " << i;
+          deep += b[i].drop < -0.2 * A0;
+        }
+      }
+      double floor = A0, G1 = 0, G2 = 0;
+      for (std::size_t i = 0; i < 3; ++i) {
+        floor += b[i].drop, G1 += b[i].c1, G2 += b[i].c2;
+        for (std::size_t j = 0; j < 3; ++j)
+          if (i != j) floor -= b[i].t1 * b[j].t2;
+      }
+      const double change = E1.norm() * G2 + G1 * E2.norm() + G1 * G2;
+      for (int sample = 0; sample < 40; ++sample) {
+        MatrixX3d P = m.V;
+        for (std::size_t i = 0; i < 3; ++i) {
+          MatrixX3d one = m.V;
+          apply_rule_reference(rules[i], end[i] * (sample == 0 ? 1.0 : unit(random)), one);
+          P += one - m.V;
+        }
+        const Eigen::Vector3d c = cross_of(P, face);
+        ASSERT_GE(n0.dot(c), floor - 1e-9 * A0) << "face " << face << " trial " << trial;
+        ASSERT_LE((c - c0).norm(), change + 1e-9 * A0) << "face " << face << " trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(deep, 20);
 }
 
 // The gates apply() reads first change nothing: random joints and triples (random reaches, some
