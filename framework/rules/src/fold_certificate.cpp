@@ -121,14 +121,12 @@ FoldCertifier::TurnAngles::Offsets FoldCertifier::TurnAngles::offsets(const std:
     const double mean = (scale[0] + scale[1] + scale[2]) / 3;
     const double slack = rounding(q);
     for (std::size_t k = 0; k < 3; ++k) o.off[k] = std::abs(scale[k] - mean) * most_turn_ + slack;
-    o.most_mean = std::abs(mean) * most_turn_ + slack;
     return o;
   }
   for (std::size_t s = 0; s < values_.size(); ++s) {
     const std::array<double, 3> a{angle(q[0], s), angle(q[1], s), angle(q[2], s)};
     const double mean = (a[0] + a[1] + a[2]) / 3;
     for (std::size_t k = 0; k < 3; ++k) o.off[k] = std::max(o.off[k], std::abs(a[k] - mean));
-    o.most_mean = std::max(o.most_mean, std::abs(mean));
   }
   return o;
 }
@@ -192,6 +190,11 @@ FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral), sound_(neutr
   }
   slot_.assign(static_cast<std::size_t>(nv), -1);
   turn_.assign(static_cast<std::size_t>(nf), 0.0);
+  edge_.resize(static_cast<std::size_t>(nf));
+  for (Eigen::Index f = 0; f < nf; ++f)
+    edge_[static_cast<std::size_t>(f)] = {
+        (neutral.V.row(neutral.F(f, 1)) - neutral.V.row(neutral.F(f, 0))).norm(),
+        (neutral.V.row(neutral.F(f, 2)) - neutral.V.row(neutral.F(f, 0))).norm()};
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int g : sound_.neighbours(static_cast<int>(f)))
       neighbour_angle_.push_back(std::acos(std::clamp(
@@ -201,8 +204,7 @@ FoldCertifier::FoldCertifier(const Mesh& neutral) : mesh_(neutral), sound_(neutr
 double FoldCertifier::turn_bound(int f, double g1, double g2) const {
   const double area = area0_[static_cast<std::size_t>(f)];
   if (g1 == 0 && g2 == 0) return 0;
-  const double e1 = (mesh_.V.row(mesh_.F(f, 1)) - mesh_.V.row(mesh_.F(f, 0))).norm(),
-               e2 = (mesh_.V.row(mesh_.F(f, 2)) - mesh_.V.row(mesh_.F(f, 0))).norm();
+  const auto& [e1, e2] = edge_[static_cast<std::size_t>(f)];
   const double change = e1 * g2 + g1 * e2 + g1 * g2;
   return area > 0 && change < area ? std::asin(change / area) : std::numbers::pi;
 }
@@ -254,7 +256,7 @@ std::vector<int> FoldCertifier::may_fold_turning(const Rule& rule, const std::ve
                                                  const std::vector<int>& tested,
                                                  const CertifiedRange& range) const {
   const TurnAngles angles(rule, range.low, range.high);
-  for (int f : faces) turn_[static_cast<std::size_t>(f)] = face_turn(angles, f).turn;
+  for (int f : faces) turn_[static_cast<std::size_t>(f)] = face_turn(angles, f);
   auto apart = [&](int f, int g) { return angles.apart(corners(f), corners(g)); };
   std::vector<int> out;
   for (int f : tested)
@@ -268,15 +270,14 @@ std::array<int, 3> FoldCertifier::corners(int f) const {
           slot_[static_cast<std::size_t>(mesh_.F(f, 2))]};
 }
 
-FoldCertifier::FaceTurn FoldCertifier::face_turn(const TurnAngles& angles, int f) const {
+double FoldCertifier::face_turn(const TurnAngles& angles, int f) const {
   const std::array<int, 3> q = corners(f);
   std::array<double, 3> radius{};
   for (std::size_t k = 0; k < 3; ++k)
     radius[k] = angles.radius(mesh_.V.row(mesh_.F(f, static_cast<Eigen::Index>(k))).transpose());
   const TurnAngles::Offsets o = angles.offsets(q);
-  return {
-      turn_bound(f, o.off[1] * radius[1] + o.off[0] * radius[0], o.off[2] * radius[2] + o.off[0] * radius[0]),
-      o.most_mean};
+  return turn_bound(f, o.off[1] * radius[1] + o.off[0] * radius[0],
+                    o.off[2] * radius[2] + o.off[0] * radius[0]);
 }
 
 void FoldCertifier::touched(const Rule& rule, std::vector<int>& faces) const {
@@ -533,21 +534,6 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
       }
     if (!rigid && cross0_[static_cast<std::size_t>(f)].norm() > 0) bending.push_back(f);
   }
-  // Nor those the turn's bounds over the search keep (TurnAngles): a face whose edges change from
-  // its rigid turn by at most `change` keeps at least |c0| - change of its area against its normal
-  // turned with it, and turns from its neutral normal by at most its largest mean angle and
-  // asin(change / |c0|).
-  {
-    const TurnAngles angles(rule, search_low, search_high);
-    std::erase_if(bending, [&](int f) {
-      const FaceTurn t = face_turn(angles, f);
-      const double area = area0_[static_cast<std::size_t>(f)];
-      // turn = asin(change / |c0|) (pi where change reaches |c0|).
-      const double kept = t.turn < std::numbers::pi / 2 ? area * (1 - std::sin(t.turn)) : 0.0;
-      return kept > (options.margin + kBoundSlack) * area &&
-             t.most_mean + t.turn < std::acos(kTurnCosine) - kBoundSlack;
-    });
-  }
   // The rule's vertices the bending faces use, and their angles at one value.
   std::vector<int> slots;
   for (int f : bending)
@@ -560,18 +546,25 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
   // rule's vertices by their angles (`placed`), the bending faces' other corners by none (`still`,
   // once); each bending face's corners point into them.
   std::vector<Eigen::Vector3d> placed(rule.vertices.size(), Eigen::Vector3d::Zero()), still;
-  std::vector<std::array<int, 3>> corner(bending.size());  // q >= 0: placed[q]; q < 0: still[-1 - q]
+  std::vector<std::array<int, 3>> corner(bending.size());     // q >= 0: placed[q]; q < 0: still[-1 - q]
+  std::vector<std::array<double, 3>> radius(bending.size());  // each corner's distance from the axis
   for (std::size_t i = 0; i < bending.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       const int v = mesh_.F(bending[i], k), q = slot_[static_cast<std::size_t>(v)];
+      const Eigen::Vector3d p = mesh_.V.row(v).transpose(), r = p - pivot;
+      radius[i][static_cast<std::size_t>(k)] = (r - axis * axis.dot(r)).norm();
       if (q >= 0) {
         corner[i][static_cast<std::size_t>(k)] = q;
         continue;
       }
-      const Eigen::Vector3d p = mesh_.V.row(v).transpose();
       still.push_back(pivot + Eigen::AngleAxisd(0.0, axis) * (p - pivot));
       corner[i][static_cast<std::size_t>(k)] = -static_cast<int>(still.size());
     }
+  // A vertex is turned at a value only for a face the bound below leaves in doubt: placed_at says
+  // at which call of `failing` each was last placed.
+  std::vector<int> placed_at(rule.vertices.size(), -1);
+  int call = 0;
+  const double most_turned = std::acos(kTurnCosine) - kBoundSlack;
   // Whether every bending face keeps its margin at value F; the first that does not, or -1.
   auto failing = [&](double F) {
     interval_coverage(rule, F, coverage);
@@ -592,19 +585,42 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
         angle[static_cast<std::size_t>(q)] = a;
       }
     }
-    for (int q : slots) {
-      const Eigen::Vector3d p = mesh_.V.row(rule.vertices[static_cast<std::size_t>(q)]).transpose();
-      placed[static_cast<std::size_t>(q)] =
-          pivot + Eigen::AngleAxisd(angle[static_cast<std::size_t>(q)], axis) * (p - pivot);
-    }
+    ++call;
     for (std::size_t i = 0; i < bending.size(); ++i) {
       const int f = bending[i];
       const Eigen::Vector3d& c0 = cross0_[static_cast<std::size_t>(f)];
-      std::array<const Eigen::Vector3d*, 3> P{};
+      std::array<double, 3> a{};
       double mean = 0;
       for (std::size_t k = 0; k < 3; ++k) {
         const int q = corner[i][k];
-        mean += (q < 0 ? 0.0 : angle[static_cast<std::size_t>(q)]) / 3;
+        a[k] = q < 0 ? 0.0 : angle[static_cast<std::size_t>(q)];
+        mean += a[k] / 3;
+      }
+      // First the bound (TurnAngles at this value alone): the face turned rigidly by its mean angle,
+      // its corners off that by their angles' differences times their distances from the axis, its
+      // edges' change from the rigid turn bounded by those and E1 x E2's by `change`: against its
+      // normal turned with it the face keeps |c0| - change at least, and its normal is within
+      // |mean| + asin(change / |c0|) of where it was. Where both hold with room the face passes.
+      {
+        const std::array<double, 3> off{std::abs(a[0] - mean) * radius[i][0],
+                                        std::abs(a[1] - mean) * radius[i][1],
+                                        std::abs(a[2] - mean) * radius[i][2]};
+        const double g1 = off[1] + off[0], g2 = off[2] + off[0];
+        const auto& [e1, e2] = edge_[static_cast<std::size_t>(f)];
+        const double change = e1 * g2 + g1 * e2 + g1 * g2, area = area0_[static_cast<std::size_t>(f)];
+        if (change < (1 - options.margin - kBoundSlack) * area &&
+            std::abs(mean) + std::asin(change / area) < most_turned)
+          continue;
+      }
+      std::array<const Eigen::Vector3d*, 3> P{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const int q = corner[i][k];
+        if (q >= 0 && placed_at[static_cast<std::size_t>(q)] != call) {
+          const Eigen::Vector3d p = mesh_.V.row(rule.vertices[static_cast<std::size_t>(q)]).transpose();
+          placed[static_cast<std::size_t>(q)] =
+              pivot + Eigen::AngleAxisd(angle[static_cast<std::size_t>(q)], axis) * (p - pivot);
+          placed_at[static_cast<std::size_t>(q)] = call;
+        }
         P[k] = q < 0 ? &still[static_cast<std::size_t>(-1 - q)] : &placed[static_cast<std::size_t>(q)];
       }
       const Eigen::Vector3d n = Eigen::AngleAxisd(mean, axis) * c0.normalized();

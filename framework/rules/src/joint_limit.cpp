@@ -156,13 +156,24 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
   for (std::size_t j = 0; j < out.borders.size(); ++j) {
-    interval_coverage(rule, out.borders[j], coverage);
-    // A border's value covers the intervals between it and 0 only: the others add nothing.
+    // A border's value covers the intervals between it and 0 only: the others add nothing. Above
+    // 0 each covers the intervals of the border before it and more, summed in the same order: the
+    // angle there goes on from the angle at the border before.
     const int at = static_cast<int>(picked[j]), zero_at = static_cast<int>(zero);
-    const int first = std::min(at, zero_at), last = std::min(std::max(at, zero_at), rule.intervals());
-    for (std::size_t i = 0; i < rule.vertices.size(); ++i)
-      for (int k = first; k < last; ++k)
-        angle[j][i] += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
+    const bool onward = at > zero_at && j > 0 && static_cast<int>(picked[j - 1]) >= zero_at;
+    if (!onward) interval_coverage(rule, out.borders[j], coverage);
+    const int first = onward ? static_cast<int>(picked[j - 1]) : std::min(at, zero_at),
+              last = std::min(std::max(at, zero_at), rule.intervals());
+    for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
+      double a = onward ? angle[j - 1][i] : 0.0;
+      for (int k = first; k < last; ++k) {
+        const double covered = onward ? double(rule.borders[static_cast<std::size_t>(k) + 1]) -
+                                            rule.borders[static_cast<std::size_t>(k)]
+                                      : coverage[static_cast<std::size_t>(k)];
+        a += covered * rule.entry(i, k, 0);
+      }
+      angle[j][i] = a;
+    }
   }
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
     const Eigen::Vector3d p = neutral.V.row(rule.vertices[i]).transpose() - pivot;

@@ -226,8 +226,8 @@ TEST(FoldCertificate, TheNeighbourTestNarrowsWhatTheAreaAllows) {
 // turn's every value: a rule turning each vertex of a jittered grid by its own random angle per
 // interval about a slanted axis, and a separable one (a scale per vertex times a profile), posed at
 // random values of the range and at its borders: each face's normal lies within turn_bound of the
-// offsets of its neutral normal turned by its mean angle, its mean angle within the largest, and
-// two neighbours' mean angles within `apart`. Many faces bend (so the bounds are not met by a rigid
+// offsets of its neutral normal turned by its mean angle, and two neighbours' mean angles within
+// `apart`. Many faces bend (so the bounds are not met by a rigid
 // turn) and many bounds leave a face room to spare (so they are not vacuous).
 TEST(FoldCertificate, TheTurnBoundsHoldForEveryValue) {
   const Mesh m = grid(8, 1, 0.2, 3);
@@ -289,7 +289,6 @@ TEST(FoldCertificate, TheTurnBoundsHoldForEveryValue) {
         const Eigen::Vector3d rigid = Eigen::AngleAxisd(mean, axis) * cross(m.V).normalized();
         const double off = std::acos(std::clamp(rigid.dot(cross(P).normalized()), -1.0, 1.0));
         ASSERT_LE(off, turn + 1e-9) << "face " << f << " value " << F;
-        ASSERT_LE(std::abs(mean), o.most_mean + 1e-12) << "face " << f << " value " << F;
         bending += off > 1e-4;
         spare += turn < 0.5;
         for (int g : sound.neighbours(int(f)))

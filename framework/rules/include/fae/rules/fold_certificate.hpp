@@ -108,7 +108,6 @@ class FoldCertifier {
     TurnAngles(const Rule& rule, double low, double high);
     struct Offsets {
       std::array<double, 3> off{};  // each corner's largest |angle - the face's mean angle|
-      double most_mean = 0;         // the largest |mean angle|
     };
     Offsets offsets(const std::array<int, 3>& corners) const;  // corners: rule indices, -1 none
     // The largest difference of two faces' mean angles.
@@ -148,11 +147,8 @@ class FoldCertifier {
                             const CertifiedRange& range) const;
   std::vector<int> may_fold_turning(const Rule& rule, const std::vector<int>& faces,
                                     const std::vector<int>& tested, const CertifiedRange& range) const;
-  struct FaceTurn {
-    double turn = 0;       // turn_bound of the face's edges off its rigid turn
-    double most_mean = 0;  // the largest |mean angle| of its corners
-  };
-  FaceTurn face_turn(const TurnAngles& angles, int f) const;
+  // turn_bound of face f's edges off its rigid turn.
+  double face_turn(const TurnAngles& angles, int f) const;
   std::array<int, 3> corners(int f) const;  // face f's vertices' indices in the rule (slot_)
   // keeps_neighbours with `apart(f, g)` bounding how much further apart two neighbours' normals
   // turn than their own turns say (a turn's faces turn rigidly by different angles).
@@ -168,7 +164,8 @@ class FoldCertifier {
   SoundMesh sound_;
   mutable MatrixX3d posed_;              // neutral but for the rule being sampled
   std::vector<double> neighbour_angle_;  // each face's neutral angle to each neighbour, as sound_ lists them
-  mutable std::vector<double> turn_;     // may_fold's scratch: a bound per face, 0 but for its faces
+  std::vector<std::array<double, 2>> edge_;  // each face's |E1|, |E2| at neutral
+  mutable std::vector<double> turn_;         // may_fold's scratch: a bound per face, 0 but for its faces
 };
 
 // The first t in [0, length] where alpha + beta t + gamma t^2 <= threshold (alpha > threshold),
