@@ -360,27 +360,10 @@ CertifiedRange FoldCertifier::certify(const Rule& rule, double search_low, doubl
 void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tested,
                                    const FoldOptions& options, CertifiedRange& range) const {
   if (tested.empty() || options.neighbour_samples <= 0) return;
-  // Each vertex's effect at each border, once (e = entries a vertex: 3 for a displacement, 1 for
-  // an angle): at value F in interval k (the outer ones extended) it is at[k] + (F - b_k) slope_k,
-  // one step a vertex for each of the many poses below.
   const int K = rule.intervals(), e = rule.kind == RuleKind::displacement ? 3 : 1;
-  const std::size_t n = rule.vertices.size(), row = n * static_cast<std::size_t>(e);
+  const std::size_t n = rule.vertices.size();
   const auto& b = rule.borders;
   const int zero = static_cast<int>(std::find(b.begin(), b.end(), 0.0f) - b.begin());
-  std::vector<double> at(static_cast<std::size_t>(K + 1) * row, 0.0);
-  auto effect_row = [&](int j) { return at.data() + static_cast<std::size_t>(j) * row; };
-  for (int j = zero + 1; j <= K; ++j)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < e; ++c)
-        effect_row(j)[i * e + c] =
-            effect_row(j - 1)[i * e + c] + (double(b[j]) - b[j - 1]) * rule.entry(i, j - 1, c);
-  for (int j = zero - 1; j >= 0; --j)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < e; ++c)
-        effect_row(j)[i * e + c] =
-            effect_row(j + 1)[i * e + c] - (double(b[j + 1]) - b[j]) * rule.entry(i, j, c);
-  // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
-  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   // The rule's vertices the test reads: those of the tested faces and of their neighbours.
   std::vector<char> read(n, 0);
   auto mark = [&](int f) {
@@ -395,22 +378,42 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tes
   std::vector<std::size_t> posed;
   for (std::size_t i = 0; i < n; ++i)
     if (read[i]) posed.push_back(i);
+  // Each read vertex's effect at each border, once (e = entries a vertex: 3 for a displacement, 1
+  // for an angle): at value F in interval k (the outer ones extended) it is at[k] + (F - b_k)
+  // slope_k, one step a vertex for each of the many poses below. Row j of the table holds the
+  // effects at border j of the vertices in `posed`, in their order.
+  const std::size_t row = posed.size() * static_cast<std::size_t>(e);
+  std::vector<double> at(static_cast<std::size_t>(K + 1) * row, 0.0);
+  auto effect_row = [&](int j) { return at.data() + static_cast<std::size_t>(j) * row; };
+  for (int j = zero + 1; j <= K; ++j)
+    for (std::size_t p = 0; p < posed.size(); ++p)
+      for (int c = 0; c < e; ++c)
+        effect_row(j)[p * e + c] =
+            effect_row(j - 1)[p * e + c] + (double(b[j]) - b[j - 1]) * rule.entry(posed[p], j - 1, c);
+  for (int j = zero - 1; j >= 0; --j)
+    for (std::size_t p = 0; p < posed.size(); ++p)
+      for (int c = 0; c < e; ++c)
+        effect_row(j)[p * e + c] =
+            effect_row(j + 1)[p * e + c] - (double(b[j + 1]) - b[j]) * rule.entry(posed[p], j, c);
+  // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
+  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   auto pose = [&](double F) {
     const int k =
         std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), F) - b.begin()) - 1, 0, K - 1);
     const double offset = F - b[static_cast<std::size_t>(k)];
     const double* base = effect_row(k);
-    for (std::size_t i : posed) {
+    for (std::size_t p = 0; p < posed.size(); ++p) {
+      const std::size_t i = posed[p];
       const int v = rule.vertices[i];
-      const Eigen::Vector3d p = mesh_.V.row(v).transpose();
+      const Eigen::Vector3d q = mesh_.V.row(v).transpose();
       if (e == 3) {
-        const Eigen::Vector3d d(base[3 * i] + offset * rule.entry(i, k, 0),
-                                base[3 * i + 1] + offset * rule.entry(i, k, 1),
-                                base[3 * i + 2] + offset * rule.entry(i, k, 2));
-        posed_.row(v) = (p + d).transpose();
+        const Eigen::Vector3d d(base[3 * p] + offset * rule.entry(i, k, 0),
+                                base[3 * p + 1] + offset * rule.entry(i, k, 1),
+                                base[3 * p + 2] + offset * rule.entry(i, k, 2));
+        posed_.row(v) = (q + d).transpose();
       } else {
-        const double a = base[i] + offset * rule.entry(i, k, 0);
-        posed_.row(v) = (pivot + Eigen::AngleAxisd(a, axis) * (p - pivot)).transpose();
+        const double a = base[p] + offset * rule.entry(i, k, 0);
+        posed_.row(v) = (pivot + Eigen::AngleAxisd(a, axis) * (q - pivot)).transpose();
       }
     }
   };
@@ -485,13 +488,27 @@ CertifiedRange FoldCertifier::certify_displacement(const Rule& rule, const std::
                                     slot_[static_cast<std::size_t>(mesh_.F(f, 2))]};
       std::array<Eigen::Vector3d, 3> P;
       for (int k = 0; k < 3; ++k) P[static_cast<std::size_t>(k)] = mesh_.V.row(mesh_.F(f, k)).transpose();
+      // Each corner's entries, 3 an interval (a rule that is not separable; nullptr: not moved).
+      std::array<const float*, 3> entries{};
+      if (!rule.separable())
+        for (std::size_t k = 0; k < 3; ++k)
+          if (slot[k] >= 0)
+            entries[k] = rule.table.data() + static_cast<std::size_t>(slot[k]) * rule.vertex_stride();
       const double threshold = margin * area;
       for (const Span& s : spans) {
         if (std::abs(s.from) >= std::abs(end)) break;  // past what another face already limits
         const double length = std::abs(s.to - s.from);
         std::array<Eigen::Vector3d, 3> G;
-        for (int k = 0; k < 3; ++k)
-          G[static_cast<std::size_t>(k)] = side * entry3(rule, slot[static_cast<std::size_t>(k)], s.interval);
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (rule.separable()) {
+            G[k] = side * entry3(rule, slot[k], s.interval);
+          } else if (const float* e = entries[k]) {
+            const float* x = e + static_cast<std::size_t>(s.interval) * 3;
+            G[k] = side * Eigen::Vector3d(x[0], x[1], x[2]);
+          } else {
+            G[k] = Eigen::Vector3d::Zero();
+          }
+        }
         const Eigen::Vector3d E1 = P[1] - P[0], E2 = P[2] - P[0], G1 = G[1] - G[0], G2 = G[2] - G[0];
         const double alpha = n0.dot(E1.cross(E2)), beta = n0.dot(E1.cross(G2) + G1.cross(E2)),
                      gamma = n0.dot(G1.cross(G2));

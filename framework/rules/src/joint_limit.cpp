@@ -177,36 +177,57 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   }
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
     const Eigen::Vector3d p = neutral.V.row(rule.vertices[i]).transpose() - pivot;
+    Eigen::Vector3d from = Eigen::AngleAxisd(angle[0][i], axis) * p;  // its place at each border, once
     for (int k = 0; k < K; ++k) {
       const auto ku = static_cast<std::size_t>(k);
+      const Eigen::Vector3d to = Eigen::AngleAxisd(angle[ku + 1][i], axis) * p;
       const double width = out.borders[ku + 1] - out.borders[ku];
-      if (!(width > 0)) continue;
-      const Eigen::Vector3d chord =
-          (Eigen::AngleAxisd(angle[ku + 1][i], axis) * p - Eigen::AngleAxisd(angle[ku][i], axis) * p) / width;
-      for (int c = 0; c < 3; ++c)
-        out.table[(i * static_cast<std::size_t>(K) + ku) * 3 + static_cast<std::size_t>(c)] =
-            static_cast<float>(chord[c]);
+      if (width > 0) {
+        const Eigen::Vector3d chord = (to - from) / width;
+        for (int c = 0; c < 3; ++c)
+          out.table[(i * static_cast<std::size_t>(K) + ku) * 3 + static_cast<std::size_t>(c)] =
+              static_cast<float>(chord[c]);
+      }
+      from = to;
     }
   }
   return out;
 }
 
-RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep) {
+RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep,
+                 std::vector<std::int32_t>* index) {
+  // Each mesh vertex's mark in `at` (-1 outside any call): kept, taken, then its place in the plan.
+  constexpr std::int32_t kKept = -2, kTaken = -3;
+  std::vector<std::int32_t> local;
+  std::vector<std::int32_t>& at = index ? *index : local;
+  std::int32_t most = -1;
+  for (const Rule* r : rules)
+    for (std::int32_t v : r->vertices) most = std::max(most, v);
+  if (keep)
+    for (std::int32_t v : *keep) most = std::max(most, v);
+  if (at.size() < static_cast<std::size_t>(most + 1)) at.resize(static_cast<std::size_t>(most + 1), -1);
+  if (keep)
+    for (std::int32_t v : *keep) at[static_cast<std::size_t>(v)] = kKept;
   RayPlan plan;
   for (const Rule* r : rules)
     for (std::int32_t v : r->vertices)
-      if (!keep || std::binary_search(keep->begin(), keep->end(), v)) plan.vertices.push_back(v);
+      if (std::int32_t& a = at[static_cast<std::size_t>(v)]; keep ? a == kKept : a == -1) {
+        a = kTaken;
+        plan.vertices.push_back(v);
+      }
   std::sort(plan.vertices.begin(), plan.vertices.end());
-  plan.vertices.erase(std::unique(plan.vertices.begin(), plan.vertices.end()), plan.vertices.end());
+  for (std::size_t j = 0; j < plan.vertices.size(); ++j)
+    at[static_cast<std::size_t>(plan.vertices[j])] = static_cast<std::int32_t>(j);
   plan.places.resize(rules.size());
   for (std::size_t i = 0; i < rules.size(); ++i) {
     const Rule& r = *rules[i];
-    for (std::size_t q = 0; q < r.vertices.size(); ++q) {
-      const auto it = std::lower_bound(plan.vertices.begin(), plan.vertices.end(), r.vertices[q]);
-      if (it != plan.vertices.end() && *it == r.vertices[q])
-        plan.places[i].emplace_back(q, static_cast<std::size_t>(it - plan.vertices.begin()));
-    }
+    for (std::size_t q = 0; q < r.vertices.size(); ++q)
+      if (const std::int32_t j = at[static_cast<std::size_t>(r.vertices[q])]; j >= 0)
+        plan.places[i].emplace_back(q, static_cast<std::size_t>(j));
   }
+  for (std::int32_t v : plan.vertices) at[static_cast<std::size_t>(v)] = -1;
+  if (keep)
+    for (std::int32_t v : *keep) at[static_cast<std::size_t>(v)] = -1;
   return plan;
 }
 
@@ -242,12 +263,24 @@ Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates
               1,
           0, r.intervals() - 1);
     }
+    const double rate = rates[i];
+    const std::size_t stride = r.vertex_stride();
     for (const auto& [q, at] : plan.places[i]) {
       float* row = &out.table[at * K * 3];
-      for (std::size_t k = 0; k < K; ++k)
-        for (int c = 0; c < 3; ++c)
-          row[k * 3 + static_cast<std::size_t>(c)] +=
-              static_cast<float>(rates[i] * r.entry(q, interval_of[k], c));
+      if (r.separable()) {
+        for (std::size_t k = 0; k < K; ++k)
+          for (int c = 0; c < 3; ++c)
+            row[k * 3 + static_cast<std::size_t>(c)] +=
+                static_cast<float>(rate * r.entry(q, interval_of[k], c));
+        continue;
+      }
+      const float* entries = r.table.data() + q * stride;  // the vertex's entries, 3 an interval
+      for (std::size_t k = 0; k < K; ++k) {
+        const float* e = entries + static_cast<std::size_t>(interval_of[k]) * 3;
+        row[k * 3] += static_cast<float>(rate * e[0]);
+        row[k * 3 + 1] += static_cast<float>(rate * e[1]);
+        row[k * 3 + 2] += static_cast<float>(rate * e[2]);
+      }
     }
   }
   out.low = 0;
@@ -321,6 +354,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
   std::vector<int> common, scratch;
   std::vector<std::int32_t> keep;
   RayPlan plan;
+  std::vector<char> kept(static_cast<std::size_t>(mesh.V.rows()), 0);                 // plan_for's scratch
+  std::vector<std::int32_t> plan_index(static_cast<std::size_t>(mesh.V.rows()), -1);  // plan_ray's
   std::array<const Rule*, 3> rs{};
   // A pair's rays are read by the neighbour test too (the two rings); a triple's by the area
   // alone, which reads the common faces' vertices only.
@@ -372,10 +407,13 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     if (planned) return;
     keep.clear();
     for (int f : ring)
-      for (int k = 0; k < 3; ++k) keep.push_back(mesh.F(f, k));
-    std::sort(keep.begin(), keep.end());
-    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
-    plan = plan_ray(std::span<const Rule* const>(rs.data(), faps.size()), &keep);
+      for (int k = 0; k < 3; ++k)
+        if (char& seen = kept[static_cast<std::size_t>(mesh.F(f, k))]; !seen) {
+          seen = 1;
+          keep.push_back(mesh.F(f, k));
+        }
+    for (std::int32_t v : keep) kept[static_cast<std::size_t>(v)] = 0;
+    plan = plan_ray(std::span<const Rule* const>(rs.data(), faps.size()), &keep, &plan_index);
     planned = true;
   };
   // The faces of a quadrant or octant (each FAP's side: bit i of `sides` set for the high side of

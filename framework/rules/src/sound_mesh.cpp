@@ -133,13 +133,29 @@ int SoundMesh::turned(const MatrixX3d& P, const std::vector<int>& faces) const {
 }
 
 std::vector<int> SoundMesh::with_neighbours(const std::vector<int>& faces) const {
-  std::vector<int> out = faces;
-  for (int f : faces)
+  // The given faces stamped, the neighbours not among them collected once each and sorted on their
+  // own (a patch's rim, far fewer than the patch), then the two sorted lists merged.
+  if (listed_.size() != face_offsets_.size() - 1) listed_.assign(face_offsets_.size() - 1, 0);
+  if (++listing_ == 0) {  // the counter wrapped: forget every stamp
+    std::fill(listed_.begin(), listed_.end(), 0);
+    listing_ = 1;
+  }
+  std::vector<int> given = faces;
+  if (!std::is_sorted(given.begin(), given.end())) std::sort(given.begin(), given.end());
+  given.erase(std::unique(given.begin(), given.end()), given.end());
+  for (int f : given) listed_[static_cast<std::size_t>(f)] = listing_;
+  std::vector<int> rim;
+  for (int f : given)
     for (int q = face_offsets_[static_cast<std::size_t>(f)];
-         q < face_offsets_[static_cast<std::size_t>(f) + 1]; ++q)
-      out.push_back(face_neighbours_[static_cast<std::size_t>(q)]);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+         q < face_offsets_[static_cast<std::size_t>(f) + 1]; ++q) {
+      const int g = face_neighbours_[static_cast<std::size_t>(q)];
+      if (listed_[static_cast<std::size_t>(g)] == listing_) continue;
+      listed_[static_cast<std::size_t>(g)] = listing_;
+      rim.push_back(g);
+    }
+  std::sort(rim.begin(), rim.end());
+  std::vector<int> out(given.size() + rim.size());
+  std::merge(given.begin(), given.end(), rim.begin(), rim.end(), out.begin());
   return out;
 }
 

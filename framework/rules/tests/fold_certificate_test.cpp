@@ -301,5 +301,28 @@ TEST(FoldCertificate, TheTurnBoundsHoldForEveryValue) {
   }
 }
 
+// with_neighbours: the faces given (in any order, repeated or not) and their edge neighbours,
+// sorted, once each, call after call.
+TEST(SoundMesh, WithNeighboursIsTheSortedUnionOfTheFacesAndTheirNeighbours) {
+  const Mesh m = grid(8, 1, 0.2, 3);
+  const SoundMesh sound(m);
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<int> faces;
+    for (int f = 0; f < m.F.rows(); ++f)
+      if (rng() % 7 == 0) faces.push_back(f);
+    if (trial % 2)
+      faces.insert(faces.end(), faces.begin(), faces.begin() + static_cast<long>(faces.size() / 2));
+    if (trial % 3) std::shuffle(faces.begin(), faces.end(), rng);
+    std::vector<int> want = faces;
+    for (int f : faces)
+      for (int g : sound.neighbours(f)) want.push_back(g);
+    std::sort(want.begin(), want.end());
+    want.erase(std::unique(want.begin(), want.end()), want.end());
+    EXPECT_EQ(sound.with_neighbours(faces), want) << "trial " << trial;
+  }
+  EXPECT_TRUE(sound.with_neighbours({}).empty());
+}
+
 }  // namespace
 }  // namespace fae

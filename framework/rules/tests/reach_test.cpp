@@ -274,6 +274,50 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
   }
 }
 
+// A ray's plan: the rules' vertices (those kept, when some are) sorted once each, and each rule's
+// (index, place) pairs in its own order; a scratch index given for many calls comes back as it was
+// (-1 everywhere) and changes nothing.
+TEST(JointLimits, ARayPlanIsTheRulesVerticesOnceEach) {
+  const Mesh m = grid(6);
+  std::mt19937 rng(5);
+  std::vector<std::int32_t> index(static_cast<std::size_t>(m.V.rows()), -1);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::array<Rule, 3> rules;
+    for (Rule& r : rules) {
+      for (int v = 0; v < m.V.rows(); ++v)
+        if (rng() % 3 == 0) r.vertices.push_back(v);
+      std::shuffle(r.vertices.begin(), r.vertices.end(), rng);
+    }
+    std::vector<std::int32_t> keep;
+    for (int v = 0; v < m.V.rows(); ++v)
+      if (rng() % 2 == 0) keep.push_back(v);
+    std::shuffle(keep.begin(), keep.end(), rng);
+    const Rule* rs[] = {&rules[0], &rules[1], &rules[2]};
+    for (const std::vector<std::int32_t>* k : {static_cast<const std::vector<std::int32_t>*>(nullptr),
+                                               static_cast<const std::vector<std::int32_t>*>(&keep)}) {
+      std::vector<std::int32_t> want;
+      for (const Rule& r : rules)
+        for (std::int32_t v : r.vertices)
+          if (!k || std::find(k->begin(), k->end(), v) != k->end()) want.push_back(v);
+      std::sort(want.begin(), want.end());
+      want.erase(std::unique(want.begin(), want.end()), want.end());
+      for (std::vector<std::int32_t>* scratch : {static_cast<std::vector<std::int32_t>*>(nullptr), &index}) {
+        const RayPlan plan = plan_ray(rs, k, scratch);
+        EXPECT_EQ(plan.vertices, want);
+        ASSERT_EQ(plan.places.size(), 3u);
+        for (std::size_t i = 0; i < 3; ++i) {
+          std::vector<std::pair<std::size_t, std::size_t>> places;
+          for (std::size_t q = 0; q < rules[i].vertices.size(); ++q)
+            if (const auto it = std::find(want.begin(), want.end(), rules[i].vertices[q]); it != want.end())
+              places.emplace_back(q, static_cast<std::size_t>(it - want.begin()));
+          EXPECT_EQ(plan.places[i], places);
+        }
+      }
+    }
+    EXPECT_TRUE(std::all_of(index.begin(), index.end(), [](std::int32_t x) { return x == -1; }));
+  }
+}
+
 // The joints' face bounds hold whatever the FAPs do together: three rules of random directions per
 // vertex and interval (so that no face moves along one line) on a jittered grid, each on a random
 // side up to an end inside or beyond its borders, sent together at random values of those sides:

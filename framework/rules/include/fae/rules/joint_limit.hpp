@@ -122,17 +122,19 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral);
 // The rules of several FAPs along the ray of values F_i = rate_i t, t in [0, 1], as one
 // displacement rule in t (its borders where any of theirs is crossed): what the certificate of a
 // joint reads. Displacement rules only.
-// Only the vertices in `keep` (sorted) when it is given.
+// Only the vertices in `keep` when it is given.
 Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates,
                const std::vector<std::int32_t>* keep = nullptr);
 
 // What along_ray reads of the rules that is the same for every ray of theirs: the vertices the
-// ray's rule moves (sorted) and, per rule, (its index of a vertex, the ray's index of it).
+// ray's rule moves (sorted) and, per rule, (its index of a vertex, the ray's index of it). `keep`:
+// only those vertices (any order); `index`: scratch for many calls, per mesh vertex -1 (left so).
 struct RayPlan {
   std::vector<std::int32_t> vertices;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> places;
 };
-RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep = nullptr);
+RayPlan plan_ray(std::span<const Rule* const> rules, const std::vector<std::int32_t>* keep = nullptr,
+                 std::vector<std::int32_t>* index = nullptr);
 Rule along_ray(std::span<const Rule* const> rules, std::span<const double> rates, const RayPlan& plan);
 
 }  // namespace fae

@@ -52,6 +52,9 @@ class SoundMesh {
   mutable std::vector<Eigen::Vector3d> normal_;
   mutable std::vector<std::uint32_t> normal_call_;
   mutable std::uint32_t call_ = 0;
+  // with_neighbours()' scratch: the faces listed by the call stamped listing_.
+  mutable std::vector<std::uint32_t> listed_;
+  mutable std::uint32_t listing_ = 0;
 };
 
 }  // namespace fae
