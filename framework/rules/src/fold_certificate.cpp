@@ -419,7 +419,7 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tes
   };
   auto folds_at = [&](double F) {
     pose(F);
-    return sound_.folds(posed_, tested) > 0;
+    return sound_.any_fold(posed_, tested);
   };
   const int N = options.neighbour_samples;
   for (int side : {-1, 1}) {

@@ -83,6 +83,15 @@ SoundMesh::SoundMesh(const Mesh& neutral) : mesh_(neutral) {
 }
 
 int SoundMesh::folds(const MatrixX3d& P, const std::vector<int>& faces) const {
+  return count_folds<false>(P, faces);
+}
+
+bool SoundMesh::any_fold(const MatrixX3d& P, const std::vector<int>& faces) const {
+  return count_folds<true>(P, faces) > 0;
+}
+
+template <bool kFirst>
+int SoundMesh::count_folds(const MatrixX3d& P, const std::vector<int>& faces) const {
   // Each face's normal once per call (a face is read as itself and as its neighbours' neighbour).
   if (normal_.empty()) {
     normal_.resize(static_cast<std::size_t>(mesh_.F.rows()));
@@ -107,7 +116,10 @@ int SoundMesh::folds(const MatrixX3d& P, const std::vector<int>& faces) const {
     for (int q = face_offsets_[static_cast<std::size_t>(f)];
          q < face_offsets_[static_cast<std::size_t>(f) + 1]; ++q)
       m += normal(face_neighbours_[static_cast<std::size_t>(q)]);
-    if (normal(f).dot(m) < 0) ++n;
+    if (normal(f).dot(m) < 0) {
+      ++n;
+      if constexpr (kFirst) return n;
+    }
   }
   return n;
 }

@@ -324,5 +324,27 @@ TEST(SoundMesh, WithNeighboursIsTheSortedUnionOfTheFacesAndTheirNeighbours) {
   EXPECT_TRUE(sound.with_neighbours({}).empty());
 }
 
+// any_fold says whether folds() counts any, on poses that fold some faces and on poses that fold none.
+TEST(SoundMesh, AnyFoldIsWhetherFoldsCountsOne) {
+  const Mesh m = grid(8, 1, 0.2, 4);
+  const SoundMesh sound(m);
+  std::vector<int> all(static_cast<std::size_t>(m.F.rows()));
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = static_cast<int>(f);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> jolt(0, 1);
+  int folding = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    MatrixX3d P = m.V;
+    const double size = 0.01 * trial;  // from nothing to a jolt of a cell's size
+    for (Eigen::Index v = 0; v < P.rows(); ++v)
+      for (int c = 0; c < 3; ++c) P(v, c) += size * jolt(rng) / 8;
+    const int n = sound.folds(P, all);
+    EXPECT_EQ(sound.any_fold(P, all), n > 0) << "trial " << trial;
+    folding += n > 0;
+  }
+  EXPECT_GT(folding, 5);
+  EXPECT_LT(folding, 40);
+}
+
 }  // namespace
 }  // namespace fae

@@ -22,6 +22,8 @@ class SoundMesh {
 
   // Faces folded in the positions P (#V x 3) that were not folded at neutral, among `faces`.
   int folds(const MatrixX3d& P, const std::vector<int>& faces) const;
+  // Whether any face among `faces` is folded so (folds() > 0, stopping at the first).
+  bool any_fold(const MatrixX3d& P, const std::vector<int>& faces) const;
   // Faces among `faces` whose normal in P turned more than 90 degrees from their neutral normal
   // (a dot product below 0; degenerate faces left out).
   int turned(const MatrixX3d& P, const std::vector<int>& faces) const;
@@ -42,6 +44,8 @@ class SoundMesh {
   bool left_out(int f) const { return neutral_fold_[static_cast<std::size_t>(f)] != 0; }
 
  private:
+  template <bool kFirst>
+  int count_folds(const MatrixX3d& P, const std::vector<int>& faces) const;
   const Mesh& mesh_;
   std::vector<int> face_offsets_, face_neighbours_;  // compressed rows
   std::vector<char> neutral_fold_;
