@@ -440,11 +440,13 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       const double A0 = area0[static_cast<std::size_t>(f)];
       if (!(A0 > 0)) continue;  // the certificate passes over a degenerate face
       const auto j = static_cast<std::size_t>(common_at[c]);
+      std::array<const FaceBound*, 3> fb{};  // each FAP's bound of the face on its side
+      for (std::size_t i = 0; i < count; ++i) fb[i] = &(*ring_bounds[i][j])[side(i)];
       double least = A0;
-      for (std::size_t i = 0; i < count; ++i) least += (*ring_bounds[i][j])[side(i)].drop;
+      for (std::size_t i = 0; i < count; ++i) least += fb[i]->drop;
       for (std::size_t i = 0; i < count; ++i)
         for (std::size_t k = 0; k < count; ++k)
-          if (i != k) least -= (*ring_bounds[i][j])[side(i)].t1 * (*ring_bounds[k][j])[side(k)].t2;
+          if (i != k) least -= fb[i]->t1 * fb[k]->t2;
       if (!(least > (margin + kBoundSlack) * A0)) area_faces.push_back(f);
     }
     tested_faces.clear();
