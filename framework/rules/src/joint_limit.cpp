@@ -336,15 +336,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
       for (int v : r->vertices) slot[static_cast<std::size_t>(v)] = -1;
     }
   }
-  // The neutral faces' doubled areas.
   const std::size_t nf = static_cast<std::size_t>(mesh.F.rows());
-  std::vector<double> area0(nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto i = static_cast<Eigen::Index>(f);
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(i, 0)), b = mesh.V.row(mesh.F(i, 1)),
-                          c = mesh.V.row(mesh.F(i, 2));
-    area0[f] = (b - a).cross(c - a).norm();
-  }
   // What FAPs can fold together and not fewer of them: the faces all of them move; and the
   // vertices the ray must move, those of the faces two edge-rings out: the neighbour test reads
   // the common faces' neighbours, and each of those its own neighbours' normals (a ray that moved
@@ -437,7 +429,7 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
     area_faces.clear();
     for (std::size_t c = 0; c < common.size(); ++c) {
       const int f = common[c];
-      const double A0 = area0[static_cast<std::size_t>(f)];
+      const double A0 = certifier.area0(f);
       if (!(A0 > 0)) continue;  // the certificate passes over a degenerate face
       const auto j = static_cast<std::size_t>(common_at[c]);
       std::array<const FaceBound*, 3> fb{};  // each FAP's bound of the face on its side

@@ -152,9 +152,16 @@ std::vector<int> SoundMesh::with_neighbours(const std::vector<int>& faces) const
     std::fill(listed_.begin(), listed_.end(), 0);
     listing_ = 1;
   }
-  std::vector<int> given = faces;
-  if (!std::is_sorted(given.begin(), given.end())) std::sort(given.begin(), given.end());
-  given.erase(std::unique(given.begin(), given.end()), given.end());
+  // The callers' lists are sorted and distinct; another is made so first.
+  std::vector<int> sorted;
+  const bool as_given = std::is_sorted(faces.begin(), faces.end()) &&
+                        std::adjacent_find(faces.begin(), faces.end()) == faces.end();
+  if (!as_given) {
+    sorted = faces;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  }
+  const std::vector<int>& given = as_given ? faces : sorted;
   for (int f : given) listed_[static_cast<std::size_t>(f)] = listing_;
   std::vector<int> rim;
   for (int f : given)

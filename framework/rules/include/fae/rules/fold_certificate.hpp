@@ -84,6 +84,8 @@ class FoldCertifier {
 
   const Mesh& mesh() const { return mesh_; }
   const SoundMesh& sound() const { return sound_; }
+  // Face f's doubled neutral area, |(p_b - p_a) x (p_c - p_a)|.
+  double area0(int f) const { return area0_[static_cast<std::size_t>(f)]; }
 
   // How far face f's normal can turn when its edges E1, E2 change by at most g1, g2 (FaceBound's c1,
   // c2, summed over the FAPs sent together): the arcsine of |E1| g2 + g1 |E2| + g1 g2 over |E1 x E2|,
