@@ -84,12 +84,15 @@ FoldCertifier::TurnAngles::TurnAngles(const Rule& rule, double low, double high)
   for (std::size_t s = 0; s < S; ++s)
     interval[s] = std::clamp(
         static_cast<int>(std::upper_bound(b.begin(), b.end(), values_[s]) - b.begin()) - 1, 0, K - 1);
+  // The borders the values reach: from the interval of the lowest to that of the highest.
+  const int first = std::min(zero, *std::min_element(interval.begin(), interval.end())),
+            last = std::max(zero, *std::max_element(interval.begin(), interval.end()));
   for (std::size_t i = 0; i < n; ++i) {
     at[static_cast<std::size_t>(zero)] = 0;
-    for (int j = zero + 1; j <= K; ++j)
+    for (int j = zero + 1; j <= last; ++j)
       at[static_cast<std::size_t>(j)] =
           at[static_cast<std::size_t>(j) - 1] + (double(b[j]) - b[j - 1]) * rule.entry(i, j - 1, 0);
-    for (int j = zero - 1; j >= 0; --j)
+    for (int j = zero - 1; j >= first; --j)
       at[static_cast<std::size_t>(j)] =
           at[static_cast<std::size_t>(j) + 1] - (double(b[j + 1]) - b[j]) * rule.entry(i, j, 0);
     for (std::size_t s = 0; s < S; ++s) {
@@ -381,16 +384,23 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tes
   // Each read vertex's effect at each border, once (e = entries a vertex: 3 for a displacement, 1
   // for an angle): at value F in interval k (the outer ones extended) it is at[k] + (F - b_k)
   // slope_k, one step a vertex for each of the many poses below. Row j of the table holds the
-  // effects at border j of the vertices in `posed`, in their order.
+  // effects at border j of the vertices in `posed`, in their order; only the rows of the intervals
+  // the samples below can reach, those of [range.low, range.high] (a jaw's turn is tabulated
+  // far beyond its range).
+  auto interval_of = [&](double F) {
+    return std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), F) - b.begin()) - 1, 0, K - 1);
+  };
+  const int first_row = std::min(interval_of(range.low), zero),
+            last_row = std::max(interval_of(range.high), zero);
   const std::size_t row = posed.size() * static_cast<std::size_t>(e);
-  std::vector<double> at(static_cast<std::size_t>(K + 1) * row, 0.0);
-  auto effect_row = [&](int j) { return at.data() + static_cast<std::size_t>(j) * row; };
-  for (int j = zero + 1; j <= K; ++j)
+  std::vector<double> at(static_cast<std::size_t>(last_row - first_row + 1) * row, 0.0);
+  auto effect_row = [&](int j) { return at.data() + static_cast<std::size_t>(j - first_row) * row; };
+  for (int j = zero + 1; j <= last_row; ++j)
     for (std::size_t p = 0; p < posed.size(); ++p)
       for (int c = 0; c < e; ++c)
         effect_row(j)[p * e + c] =
             effect_row(j - 1)[p * e + c] + (double(b[j]) - b[j - 1]) * rule.entry(posed[p], j - 1, c);
-  for (int j = zero - 1; j >= 0; --j)
+  for (int j = zero - 1; j >= first_row; --j)
     for (std::size_t p = 0; p < posed.size(); ++p)
       for (int c = 0; c < e; ++c)
         effect_row(j)[p * e + c] =
@@ -398,8 +408,7 @@ void FoldCertifier::neighbour_test(const Rule& rule, const std::vector<int>& tes
   // Each vertex's place at value F: the rule's effect added to (or turning) its neutral place.
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   auto pose = [&](double F) {
-    const int k =
-        std::clamp(static_cast<int>(std::upper_bound(b.begin(), b.end(), F) - b.begin()) - 1, 0, K - 1);
+    const int k = interval_of(F);
     const double offset = F - b[static_cast<std::size_t>(k)];
     const double* base = effect_row(k);
     for (std::size_t p = 0; p < posed.size(); ++p) {
@@ -534,21 +543,32 @@ CertifiedRange FoldCertifier::certify_rotation(const Rule& rule, const std::vect
   CertifiedRange out{search_low, search_high, -1, -1};
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
-  // Faces whose vertices turn by one angle law turn rigidly: left out.
+  // Faces whose vertices turn by one angle law turn rigidly: left out. Two vertices (slots, -1: not
+  // in the rule, no turn) turn by one law when their entries are equal in every interval; for a
+  // separable rule the intervals of a zero profile entry are equal (0) whatever the scales.
+  const int K = rule.intervals();
+  auto one_law = [&](int p, int q) {
+    if (rule.separable()) {
+      const float sp = p < 0 ? 0.f : rule.table[static_cast<std::size_t>(p)],
+                  sq = q < 0 ? 0.f : rule.table[static_cast<std::size_t>(q)];
+      if (sp == sq) return true;
+      for (int i = 0; i < K; ++i)
+        if (const float law = rule.profile[static_cast<std::size_t>(i)]; law != 0 && sp * law != sq * law)
+          return false;
+      return true;
+    }
+    const float* a = p < 0 ? nullptr : rule.table.data() + static_cast<std::size_t>(p) * rule.vertex_stride();
+    const float* b = q < 0 ? nullptr : rule.table.data() + static_cast<std::size_t>(q) * rule.vertex_stride();
+    for (int i = 0; i < K; ++i)
+      if ((a ? a[i] : 0.f) != (b ? b[i] : 0.f)) return false;
+    return true;
+  };
   std::vector<int> bending;
   for (int f : faces) {
     std::array<int, 3> slot{};
     for (int k = 0; k < 3; ++k)
       slot[static_cast<std::size_t>(k)] = slot_[static_cast<std::size_t>(mesh_.F(f, k))];
-    bool rigid = true;
-    for (int k = 1; k < 3 && rigid; ++k)
-      for (int i = 0; i < rule.intervals() && rigid; ++i) {
-        const float a = slot[0] < 0 ? 0.f : rule.entry(static_cast<std::size_t>(slot[0]), i, 0);
-        const float b = slot[static_cast<std::size_t>(k)] < 0
-                            ? 0.f
-                            : rule.entry(static_cast<std::size_t>(slot[static_cast<std::size_t>(k)]), i, 0);
-        rigid = a == b;
-      }
+    const bool rigid = one_law(slot[0], slot[1]) && one_law(slot[0], slot[2]);
     if (!rigid && cross0_[static_cast<std::size_t>(f)].norm() > 0) bending.push_back(f);
   }
   // The rule's vertices the bending faces use, and their angles at one value.

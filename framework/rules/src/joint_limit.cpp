@@ -128,7 +128,7 @@ void JointLimits::index() {
   if (!consistent) gates_.clear();
 }
 
-Rule as_displacement(const Rule& rule, const Mesh& neutral) {
+Rule as_displacement(const Rule& rule, const Mesh& neutral, double low, double high) {
   if (rule.kind == RuleKind::displacement) return rule;
   Rule out;
   out.fap = rule.fap;
@@ -151,11 +151,17 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
     }
   const int K = out.intervals();
   out.table.assign(rule.vertices.size() * static_cast<std::size_t>(K) * 3, 0.0f);
+  // The borders of the intervals that meet [low, high], first to last (0 among them): the others'
+  // entries stay 0, unread.
+  std::size_t first_border = 0, last_border = out.borders.size() - 1;
+  while (first_border + 1 < out.borders.size() && out.borders[first_border + 1] <= low) ++first_border;
+  while (last_border > 0 && out.borders[last_border - 1] >= high) --last_border;
   // Each vertex's angle at each border, and the chord between its places at an interval's ends.
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
-  std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
-  for (std::size_t j = 0; j < out.borders.size(); ++j) {
+  std::vector<std::vector<double>> angle(out.borders.size());
+  for (std::size_t j = first_border; j <= last_border; ++j) {
+    angle[j].resize(rule.vertices.size());
     // A border's value covers the intervals between it and 0 only: the others add nothing. Above
     // 0 each covers the intervals of the border before it and more, summed in the same order: the
     // angle there goes on from the angle at the border before.
@@ -177,8 +183,8 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral) {
   }
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
     const Eigen::Vector3d p = neutral.V.row(rule.vertices[i]).transpose() - pivot;
-    Eigen::Vector3d from = Eigen::AngleAxisd(angle[0][i], axis) * p;  // its place at each border, once
-    for (int k = 0; k < K; ++k) {
+    Eigen::Vector3d from = Eigen::AngleAxisd(angle[first_border][i], axis) * p;  // at each border, once
+    for (int k = static_cast<int>(first_border); k < static_cast<int>(last_border); ++k) {
       const auto ku = static_cast<std::size_t>(k);
       const Eigen::Vector3d to = Eigen::AngleAxisd(angle[ku + 1][i], axis) * p;
       const double width = out.borders[ku + 1] - out.borders[ku];
@@ -297,7 +303,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
   std::vector<Rule> moved;
   moved.reserve(rules.size());
   for (const Rule& r : rules)
-    if (r.stage != RuleStage::head) moved.push_back(as_displacement(r, mesh));
+    if (r.stage != RuleStage::head)
+      moved.push_back(as_displacement(r, mesh, working_range(r.fap).low, working_range(r.fap).high));
   std::array<const Rule*, kFapCount + 1> of{};
   for (const Rule& r : moved) of[static_cast<std::size_t>(r.fap)] = &r;
   std::array<std::vector<int>, kFapCount + 1> faces;

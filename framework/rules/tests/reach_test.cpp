@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <utility>
 #include <vector>
@@ -271,6 +272,48 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
     want += wb_ - m.V;
     apply_rule_reference(ray, t, got);
     EXPECT_LT((want - got).cwiseAbs().maxCoeff(), 1e-6) << "t " << t;
+  }
+}
+
+// A turn read as a displacement over part of its values: the intervals that meet [low, high] are
+// those of the whole turn, bit for bit, and the others are left 0 (the joints read a rule over its
+// working range only).
+TEST(JointLimits, AsDisplacementOverARangeIsTheWholeTurnThere) {
+  const Mesh m = grid(4);
+  Rule turn;
+  turn.kind = RuleKind::rotation;
+  turn.axis = {0, 0, 1};
+  turn.pivot = {0.5f, -1, 0};
+  for (int b = -600; b <= 600; b += 8) turn.borders.push_back(float(b));  // 150 intervals
+  for (int v = 0; v < m.V.rows(); ++v) {
+    turn.vertices.push_back(v);
+    for (int k = 0; k < turn.intervals(); ++k)
+      turn.table.push_back(1e-4f * float(1 + v % 5) * (1 + 0.5f * std::sin(0.1f * float(k + v))));
+  }
+  const Rule whole = as_displacement(turn, m);
+  const double low = -131, high = 250;
+  const Rule part = as_displacement(turn, m, low, high);
+  ASSERT_EQ(part.borders, whole.borders);
+  ASSERT_EQ(part.table.size(), whole.table.size());
+  int read = 0, left = 0;
+  for (int k = 0; k < whole.intervals(); ++k) {
+    const bool meets = whole.borders[std::size_t(k) + 1] > low && whole.borders[std::size_t(k)] < high;
+    (meets ? read : left) += 1;
+    for (std::size_t i = 0; i < whole.vertices.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        if (meets)
+          EXPECT_EQ(part.entry(i, k, c), whole.entry(i, k, c)) << "interval " << k;
+        else
+          EXPECT_EQ(part.entry(i, k, c), 0.0f) << "interval " << k;
+  }
+  EXPECT_GT(read, 2);
+  EXPECT_GT(left, 2);
+  // And where the values lie, the path is the turn's (the chords of its picked borders).
+  for (double F : {-131.0, -40.0, 100.0, 250.0}) {
+    MatrixX3d a = m.V, b = m.V;
+    apply_rule_reference(whole, F, a);
+    apply_rule_reference(part, F, b);
+    EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0) << "F " << F;
   }
 }
 

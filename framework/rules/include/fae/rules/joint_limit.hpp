@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -116,8 +117,12 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
 // A rule as a displacement rule: itself, or a turn as the piecewise-linear path through its
 // vertices' places at its borders (the chord of each interval; rotation rules are tabulated finely
 // enough that the chords stay near the arcs). What the rigid-parts and local stages do is then the
-// sum of their rules' displacements, as the joints read it.
-Rule as_displacement(const Rule& rule, const Mesh& neutral);
+// sum of their rules' displacements, as the joints read it. Only the intervals that meet [low, high]
+// (low <= 0 <= high) are tabulated, the others' entries left 0: the joints read a rule over its
+// working range alone (a jaw tabulated to 6 times it need not be turned out there).
+Rule as_displacement(const Rule& rule, const Mesh& neutral,
+                     double low = -std::numeric_limits<double>::infinity(),
+                     double high = std::numeric_limits<double>::infinity());
 
 // The rules of several FAPs along the ray of values F_i = rate_i t, t in [0, 1], as one
 // displacement rule in t (its borders where any of theirs is crossed): what the certificate of a
