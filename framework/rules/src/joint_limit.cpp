@@ -17,6 +17,11 @@ namespace {
 
 constexpr double kStep = std::numbers::pi / 2 / (JointLimits::kAngles + 1);  // 22.5 degrees
 
+// The index of 0 among a rule's borders.
+std::size_t zero_of(const std::vector<float>& borders) {
+  return static_cast<std::size_t>(std::find(borders.begin(), borders.end(), 0.0f) - borders.begin());
+}
+
 // Sorted ranges with an element in common.
 bool meet(const std::vector<int>& a, const std::vector<int>& b) {
   for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
@@ -149,19 +154,24 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral, double low, double h
       out.borders.push_back(rule.borders[j]);
       picked.push_back(j);
     }
+  // Only the intervals that meet [low, high] (0 among their borders; at least one interval): the
+  // outer ones kept extend beyond, as a rule's do, where nothing reads them.
+  const std::size_t zero_out = zero_of(out.borders);
+  std::size_t first_border = 0, last_border = out.borders.size() - 1;
+  while (first_border < zero_out && out.borders[first_border + 1] <= low) ++first_border;
+  while (last_border > zero_out && out.borders[last_border - 1] >= high) --last_border;
+  if (last_border == first_border) last_border + 1 < out.borders.size() ? ++last_border : --first_border;
+  out.borders.erase(out.borders.begin() + static_cast<std::ptrdiff_t>(last_border) + 1, out.borders.end());
+  out.borders.erase(out.borders.begin(), out.borders.begin() + static_cast<std::ptrdiff_t>(first_border));
+  picked.erase(picked.begin() + static_cast<std::ptrdiff_t>(last_border) + 1, picked.end());
+  picked.erase(picked.begin(), picked.begin() + static_cast<std::ptrdiff_t>(first_border));
   const int K = out.intervals();
   out.table.assign(rule.vertices.size() * static_cast<std::size_t>(K) * 3, 0.0f);
-  // The borders of the intervals that meet [low, high], first to last (0 among them): the others'
-  // entries stay 0, unread.
-  std::size_t first_border = 0, last_border = out.borders.size() - 1;
-  while (first_border + 1 < out.borders.size() && out.borders[first_border + 1] <= low) ++first_border;
-  while (last_border > 0 && out.borders[last_border - 1] >= high) --last_border;
   // Each vertex's angle at each border, and the chord between its places at an interval's ends.
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
-  std::vector<std::vector<double>> angle(out.borders.size());
-  for (std::size_t j = first_border; j <= last_border; ++j) {
-    angle[j].resize(rule.vertices.size());
+  std::vector<std::vector<double>> angle(out.borders.size(), std::vector<double>(rule.vertices.size()));
+  for (std::size_t j = 0; j < out.borders.size(); ++j) {
     // A border's value covers the intervals between it and 0 only: the others add nothing. Above
     // 0 each covers the intervals of the border before it and more, summed in the same order: the
     // angle there goes on from the angle at the border before.
@@ -183,8 +193,8 @@ Rule as_displacement(const Rule& rule, const Mesh& neutral, double low, double h
   }
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
     const Eigen::Vector3d p = neutral.V.row(rule.vertices[i]).transpose() - pivot;
-    Eigen::Vector3d from = Eigen::AngleAxisd(angle[first_border][i], axis) * p;  // at each border, once
-    for (int k = static_cast<int>(first_border); k < static_cast<int>(last_border); ++k) {
+    Eigen::Vector3d from = Eigen::AngleAxisd(angle[0][i], axis) * p;  // its place at each border, once
+    for (int k = 0; k < K; ++k) {
       const auto ku = static_cast<std::size_t>(k);
       const Eigen::Vector3d to = Eigen::AngleAxisd(angle[ku + 1][i], axis) * p;
       const double width = out.borders[ku + 1] - out.borders[ku];

@@ -275,9 +275,8 @@ TEST(JointLimits, AlongARayTheRulesAddUp) {
   }
 }
 
-// A turn read as a displacement over part of its values: the intervals that meet [low, high] are
-// those of the whole turn, bit for bit, and the others are left 0 (the joints read a rule over its
-// working range only).
+// A turn read as a displacement over part of its values: the intervals that meet [low, high] and
+// only those, each as the whole turn's bit for bit, so that over [low, high] the path is the same.
 TEST(JointLimits, AsDisplacementOverARangeIsTheWholeTurnThere) {
   const Mesh m = grid(4);
   Rule turn;
@@ -291,29 +290,26 @@ TEST(JointLimits, AsDisplacementOverARangeIsTheWholeTurnThere) {
       turn.table.push_back(1e-4f * float(1 + v % 5) * (1 + 0.5f * std::sin(0.1f * float(k + v))));
   }
   const Rule whole = as_displacement(turn, m);
-  const double low = -131, high = 250;
-  const Rule part = as_displacement(turn, m, low, high);
-  ASSERT_EQ(part.borders, whole.borders);
-  ASSERT_EQ(part.table.size(), whole.table.size());
-  int read = 0, left = 0;
-  for (int k = 0; k < whole.intervals(); ++k) {
-    const bool meets = whole.borders[std::size_t(k) + 1] > low && whole.borders[std::size_t(k)] < high;
-    (meets ? read : left) += 1;
-    for (std::size_t i = 0; i < whole.vertices.size(); ++i)
-      for (int c = 0; c < 3; ++c)
-        if (meets)
-          EXPECT_EQ(part.entry(i, k, c), whole.entry(i, k, c)) << "interval " << k;
-        else
-          EXPECT_EQ(part.entry(i, k, c), 0.0f) << "interval " << k;
-  }
-  EXPECT_GT(read, 2);
-  EXPECT_GT(left, 2);
-  // And where the values lie, the path is the turn's (the chords of its picked borders).
-  for (double F : {-131.0, -40.0, 100.0, 250.0}) {
-    MatrixX3d a = m.V, b = m.V;
-    apply_rule_reference(whole, F, a);
-    apply_rule_reference(part, F, b);
-    EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0) << "F " << F;
+  ASSERT_GT(whole.intervals(), 60);  // every other border picked
+  for (auto [low, high] : {std::pair{-131.0, 250.0}, {0.0, 40.0}, {-16.0, 0.0}, {-1e4, 1e4}}) {
+    const Rule part = as_displacement(turn, m, low, high);
+    // The intervals that meet [low, high], first to last.
+    int first = 0, last = whole.intervals();
+    while (whole.borders[std::size_t(first) + 1] <= low) ++first;
+    while (whole.borders[std::size_t(last) - 1] >= high) --last;
+    ASSERT_EQ(part.borders,
+              std::vector<float>(whole.borders.begin() + first, whole.borders.begin() + last + 1))
+        << low << " " << high;
+    EXPECT_EQ(part.vertices, whole.vertices);
+    for (int k = 0; k < part.intervals(); ++k)
+      for (std::size_t i = 0; i < whole.vertices.size(); ++i)
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(part.entry(i, k, c), whole.entry(i, k + first, c));
+    for (double F : {low, 0.3 * low, 0.6 * high, high}) {
+      MatrixX3d a = m.V, b = m.V;
+      apply_rule_reference(whole, F, a);
+      apply_rule_reference(part, F, b);
+      EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12) << "F " << F;
+    }
   }
 }
 

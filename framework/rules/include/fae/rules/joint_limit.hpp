@@ -118,8 +118,8 @@ JointLimits make_joint_limits(const std::vector<Rule>& rules, const FoldCertifie
 // vertices' places at its borders (the chord of each interval; rotation rules are tabulated finely
 // enough that the chords stay near the arcs). What the rigid-parts and local stages do is then the
 // sum of their rules' displacements, as the joints read it. Only the intervals that meet [low, high]
-// (low <= 0 <= high) are tabulated, the others' entries left 0: the joints read a rule over its
-// working range alone (a jaw tabulated to 6 times it need not be turned out there).
+// (low <= 0 <= high) are kept, its outer ones extending past them as a rule's do: the joints read a
+// rule over its working range alone (a jaw's turn is tabulated to six times it).
 Rule as_displacement(const Rule& rule, const Mesh& neutral,
                      double low = -std::numeric_limits<double>::infinity(),
                      double high = std::numeric_limits<double>::infinity());
