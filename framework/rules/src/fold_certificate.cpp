@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -222,14 +223,41 @@ bool FoldCertifier::keeps_neighbours(int f, const std::vector<double>& turn, Apa
   const std::span<const int> around = sound_.neighbours(f);
   const double* angle = neighbour_angle_.data() + (around.data() - sound_.neighbours(0).data());
   const double own = turn[static_cast<std::size_t>(f)];
+  // Each neighbour's term: the cosine of its normal's widest angle from f's, or (degenerate at
+  // neutral, no normal to widen) -1 once moved, else 0. First between bounds of the cosines, which
+  // decide all but the sums within about 0.1 of the slack without one: T6(x) <= cos x <= T4(x) for
+  // every x (T the Taylor polynomials at 0), used up to pi/2 and as -T4(pi - x) <= cos x <=
+  // -T6(pi - x) beyond. The rest are summed themselves, in the same order.
+  constexpr std::size_t kFew = 8;
+  std::array<double, kFew> x{};
+  double below = 0, above = 0;  // bounds of the sum
+  const bool few = around.size() <= kFew;
+  for (std::size_t q = 0; q < around.size() && few; ++q) {
+    const auto g = static_cast<std::size_t>(around[q]);
+    x[q] = area0_[g] > 0 ? std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q]))
+                         : (turn[g] > 0 ? -2.0 : -1.0);  // below 0: a degenerate term, x + 1
+    if (x[q] < 0) {
+      below += x[q] + 1, above += x[q] + 1;
+      continue;
+    }
+    const bool near = x[q] <= std::numbers::pi / 2;
+    const double z = near ? x[q] : std::numbers::pi - x[q], y = z * z;
+    const double four = 1 + y * (-0.5 + y / 24), six = four - y * y * y / 720;
+    below += near ? six : -four;
+    above += near ? four : -six;
+  }
+  if (few && below > kBoundSlack) return true;
+  if (few && !(above > kBoundSlack)) return false;
   double least = 0;
   for (std::size_t q = 0; q < around.size(); ++q) {
     const auto g = static_cast<std::size_t>(around[q]);
-    // A neighbour degenerate at neutral has no normal to widen: anything, once moved.
-    least += area0_[g] > 0
-                 ? std::cos(std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q])))
-             : turn[g] > 0 ? -1.0
-                           : 0.0;
+    if (few)
+      least += x[q] >= 0 ? std::cos(x[q]) : x[q] + 1;
+    else
+      least += area0_[g] > 0
+                   ? std::cos(std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q])))
+               : turn[g] > 0 ? -1.0
+                             : 0.0;
   }
   return least > kBoundSlack;
 }

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "fae/rules/sound_mesh.hpp"
@@ -299,6 +300,53 @@ TEST(FoldCertificate, TheTurnBoundsHoldForEveryValue) {
     EXPECT_GT(bending, 1000) << "separable " << separable;
     EXPECT_GT(spare, 1000) << "separable " << separable;
   }
+}
+
+// keeps_neighbours is its sum: over f's edge neighbours g, cos(min(pi, the neutral angle between
+// their normals + f's turn + g's)), or for a g degenerate at neutral -1 once it turns and 0 while it
+// does not; f keeps them when the sum is above kBoundSlack (a face the neighbour test leaves out,
+// always). Turns from none to past folding, on a jittered grid with two faces made degenerate.
+TEST(FoldCertificate, KeepsNeighboursIsItsSum) {
+  Mesh m = grid(8, 1, 0.2, 6);
+  m.V.row(m.F(20, 2)) = m.V.row(m.F(20, 1));  // face 20 and the faces around that corner: degenerate
+  m.V.row(m.F(61, 0)) = 0.5 * (m.V.row(m.F(61, 1)) + m.V.row(m.F(61, 2)));
+  const FoldCertifier certifier(m);
+  const SoundMesh& sound = certifier.sound();
+  auto normal = [&](int f) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    return std::pair{n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero(), n.norm()};
+  };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int kept = 0, not_kept = 0, degenerate = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<double> turn(static_cast<std::size_t>(m.F.rows()));
+    const double most = 0.05 * trial;  // up to 3 radians
+    for (double& t : turn) t = unit(rng) < 0.2 ? 0.0 : most * unit(rng);
+    for (int f = 0; f < m.F.rows(); ++f) {
+      bool want = true;
+      if (!sound.left_out(f)) {
+        double sum = 0;
+        for (int g : sound.neighbours(f)) {
+          const auto [ng, area] = normal(g);
+          if (area > 0) {
+            const double apart = std::acos(std::clamp(normal(f).first.dot(ng), -1.0, 1.0));
+            sum += std::cos(std::min(std::numbers::pi, apart + turn[std::size_t(f)] + turn[std::size_t(g)]));
+          } else {
+            sum += turn[std::size_t(g)] > 0 ? -1.0 : 0.0;
+            ++degenerate;
+          }
+        }
+        want = sum > kBoundSlack;
+      }
+      EXPECT_EQ(certifier.keeps_neighbours(f, turn), want) << "face " << f << " trial " << trial;
+      (want ? kept : not_kept) += 1;
+    }
+  }
+  EXPECT_GT(kept, 1000);
+  EXPECT_GT(not_kept, 1000);
+  EXPECT_GT(degenerate, 50);
 }
 
 // with_neighbours: the faces given (in any order, repeated or not) and their edge neighbours,
