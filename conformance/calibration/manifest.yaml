@@ -44,12 +44,18 @@ cases:
 
   - id: simple_on_calibrated
     check: calibration_simple
-    what: the whole Simple suite, the corpus of real .fap files included, passes on calibrated models (rules made anew), but its known-open cases and its mirror case (mirror_on_calibrated)
+    what: the whole Simple suite, the corpus of real .fap files included, passes on calibrated models (rules made anew), but its known-open cases, its mirror case (mirror_on_calibrated) and its cases known open on calibrated models (sweeps_on_calibrated)
     targets: [0, 5, 6]               # broad, extreme, quad
 
   - id: mirror_on_calibrated
     check: calibration_simple_mirror
     what: the Simple suite's mirror case on calibrated models
+    targets: [0, 5, 6]
+
+  - id: sweeps_on_calibrated
+    check: calibration_simple_known_open
+    what: the Simple suite's cases known open on calibrated models only (its sweeps), on calibrated models
+    known_open: "issue 12: the Simple sweeps on quad calibrated to extreme: the outer lower lip raised alone (raise_b_lip_lm_o at 930) meets the upper lip, where lip contact's correction folds a face the rule alone leaves sound, and the fold guard draws the FAP back (the Simple manifest's known_open_calibrated)"
     targets: [0, 5, 6]
 
   - id: degenerate_fdps_rejected

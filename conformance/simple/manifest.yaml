@@ -39,7 +39,7 @@ cases:
   - id: working_range_sweep
     check: sweep
     what: every FAP alone across its working range keeps the face sound
-    known_open: "issue 12: FAPs alone strain edges past 4: the inner brows with raised_cosine and geodesic on builtin:10000 (raise_l/r_i_eyebrow at 556 and -450: 4.03 to 4.46 at the midline, where each brow's domain ends; since a lowered brow moves straight, docs/movements.md), on calibrated heads the corners' raise (raise_l/r_cornerlip_o at -747 on builtin:2000 to extreme) and the cheek's puff (puff_l_cheek at -450 on quad to extreme); and on quad to extreme the lower lip raised alone (raise_b_lip_lm_o at 930; raise_b_lip_rm and the outer lower lip from 793 before stop 29 split quads along their shorter diagonal) meets the upper, where lip contact's correction folds a face the rule alone leaves sound and the fold guard draws the FAP back; fae conformance lists each"
+    known_open_calibrated: "issue 12: on quad calibrated to extreme the outer lower lip raised alone (raise_b_lip_lm_o at 930) meets the upper lip, where lip contact's correction folds a face the rule alone leaves sound, and the fold guard draws the FAP back, which the sweep counts against a FAP alone"
     working_range: 1
     steps: 17
     strain: 4.0
@@ -48,7 +48,7 @@ cases:
 
   - id: full_range_sweep
     check: sweep
-    known_open: "issue 12: as working_range_sweep (edge strain past 4 for the inner brows with raised_cosine and geodesic, and on calibrated heads the corners' raise and the cheek's puff; lip contact folding a face on quad to extreme); fae conformance lists each"
+    known_open_calibrated: "issue 12: as working_range_sweep (raise_b_lip_lm_o at 930 on quad calibrated to extreme, lip contact)"
     what: every FAP alone across its full default range keeps the face sound
     steps: 9                         # values from -range to +range (0..range for unidirectional FAPs)
     strain: 4.0                      # the bound on edge strain: |length / neutral length - 1|

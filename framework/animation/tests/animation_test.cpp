@@ -243,6 +243,43 @@ TEST(GeneratedRules, HoldWhereTheirCertificateEnds) {
   EXPECT_GT(checked[31], 0);
 }
 
+// No FAP alone stretches an edge past 1 + 4 of its length at its working range's ends (the
+// sweeps' bound), with the weighting whose inner brows did so at the midline before the reach took
+// the bar into account (raised_cosine on builtin:10000: raise_l_i_eyebrow 4.03 at 556, raise_r_i
+// 4.05 at -450; rule_generation.cpp, kAloneStrainBar), its exact ranges where they were.
+TEST(GeneratedRules, NoFapAloneStretchesAnEdgePastTheSweepsBound) {
+  const Registry& registry = build_plugins();
+  Diagnostics diag;
+  auto model = load_model_source("builtin:10000", diag);
+  ASSERT_TRUE(model) << model.error().message;
+  RuleOptions options;
+  options.weighting = "raised_cosine";
+  auto rules = generate_rules(*model, registry, options, diag);
+  ASSERT_TRUE(rules) << rules.error().message;
+  const Mesh& mesh = model->mesh;
+  for (const Rule& r : rules->rules) {
+    if (r.stage == RuleStage::head) continue;
+    const WorkingRange& range = working_range(r.fap);
+    for (double end : {std::max<double>(range.low, r.low), std::min<double>(range.high, r.high)}) {
+      if (end == 0) continue;
+      MatrixX3d P = mesh.V;
+      apply_rule_reference(r, end, P);
+      double worst = 0;
+      for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const int a = mesh.F(f, k), c = mesh.F(f, (k + 1) % 3);
+          const double l0 = (mesh.V.row(a) - mesh.V.row(c)).norm();
+          if (l0 > 0) worst = std::max(worst, (P.row(a) - P.row(c)).norm() / l0 - 1);
+        }
+      EXPECT_LE(worst, 4.0) << "FAP " << r.fap << " at " << end;
+    }
+  }
+  for (int fap : {31, 32}) {  // the inner brows: exact over their working range still
+    EXPECT_LE(exact_range(rules->rules, fap)[0], working_range(fap).low + 1e-3) << "FAP " << fap;
+    EXPECT_GE(exact_range(rules->rules, fap)[1], working_range(fap).high - 1e-3) << "FAP " << fap;
+  }
+}
+
 // A brow raised stretches the skin above the eye; lowered it presses it toward the eye's corners.
 // Each side carries its own weights (docs/weighting.md, "Each side its own weights"), so the raise
 // does not take the corners up with it as the weights the lowering needed would: the brows' raise

@@ -458,10 +458,16 @@ Expected<void> Runner::calibration_simple(const ConformanceCase& c) {
   model_override_ = specs;
   emit_ = [&](ConformanceLine l) { calibrated_lines.push_back(std::move(l)); };
   // (But its known-open cases: tracked failures of the engine, which the Simple profile reports;
-  // the mirror case is a case of its own here, calibration_simple_mirror, tracked apart.)
-  const bool mirror_only = c.check == "calibration_simple_mirror";
+  // the mirror case is a case of its own here, calibration_simple_mirror, tracked apart, and so
+  // are the cases known open on calibrated models only, calibration_simple_known_open.)
+  auto part = [](const ConformanceCase& sc) {
+    return sc.check == "mirror" ? 1 : !sc.known_open_calibrated.empty() ? 2 : 0;
+  };
+  const int want = c.check == "calibration_simple_mirror"       ? 1
+                   : c.check == "calibration_simple_known_open" ? 2
+                                                                : 0;
   for (const ConformanceCase& sc : simple->cases) {
-    if (!sc.known_open.empty() || mirror_only != (sc.check == "mirror")) continue;
+    if (!sc.known_open.empty() || part(sc) != want) continue;
     if (result = run(sc); !result) break;
   }
   emit_ = emit;

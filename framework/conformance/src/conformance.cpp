@@ -77,9 +77,12 @@ Expected<ConformanceProfile> load_conformance_profile(const std::string& name) {
         cc.check = c["check"].Scalar();
         cc.what = c["what"] ? c["what"].Scalar() : "";
         cc.known_open = c["known_open"] ? c["known_open"].Scalar() : "";
+        cc.known_open_calibrated = c["known_open_calibrated"] ? c["known_open_calibrated"].Scalar() : "";
         for (const auto& kv : c) {
           const std::string key = kv.first.Scalar();
-          if (key == "id" || key == "check" || key == "what" || key == "known_open") continue;
+          if (key == "id" || key == "check" || key == "what" || key == "known_open" ||
+              key == "known_open_calibrated")
+            continue;
           std::vector<double> values;
           if (kv.second.IsSequence())
             for (const auto& v : kv.second) values.push_back(v.as<double>());

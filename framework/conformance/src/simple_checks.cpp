@@ -365,6 +365,7 @@ Expected<void> Runner::run(const ConformanceCase& c) {
       {"calibration_texture", &Runner::calibration_texture},
       {"calibration_simple", &Runner::calibration_simple},
       {"calibration_simple_mirror", &Runner::calibration_simple},
+      {"calibration_simple_known_open", &Runner::calibration_simple},
       {"calibration_degenerate", &Runner::calibration_degenerate},
       {"fit_linear_copy", &Runner::fit_hand_worked},
       {"fit_polynomial", &Runner::fit_hand_worked},

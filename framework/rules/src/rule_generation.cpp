@@ -1,6 +1,7 @@
 #include "fae/rules/rule_generation.hpp"
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -24,6 +25,52 @@ namespace {
 // the skin beside the feature point at 0 and stretch the edge between them to 6 times its length
 // (the suites' bound is 5 times: docs/conformance.md).
 constexpr double kOwnSideStrain = 2;
+
+// A FAP alone stretches no edge past 1 + kAloneStrainBar of its length at its working range's
+// ends (the suites' sweeps allow 1 + 4: docs/conformance.md). Where the reach's weights do (a
+// weighting whose fall-off ends abruptly where its domain does: raised_cosine's inner brow at the
+// midline), the weights are raised again from the weighting's with the strain limit
+// kAloneStrainLimit. Not a limit for every FAP: wider fall-offs overlap more, and FAPs sent
+// together then fold more often (docs/weighting.md, "Reach").
+constexpr double kAloneStrainBar = 3.75;
+constexpr double kAloneStrainLimit = 3.5;
+
+// The largest stretch, |E| / |E0| - 1, of an edge with an end among the rule's vertices when the
+// rule alone runs at value F (its hold included); slot: per mesh vertex -1 (scratch, left so).
+double alone_strain(const Rule& rule, const Mesh& mesh, const VertexAdjacency& adjacency, double F,
+                    std::vector<int>& slot) {
+  std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
+  interval_coverage(rule, F, coverage);
+  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
+  std::vector<Eigen::Vector3d> posed(rule.vertices.size());
+  for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
+    const Eigen::Vector3d p = mesh.V.row(rule.vertices[i]).transpose();
+    if (rule.kind == RuleKind::displacement) {
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      for (int k = 0; k < rule.intervals(); ++k)
+        if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0)
+          d += c * Eigen::Vector3d(rule.entry(i, k, 0), rule.entry(i, k, 1), rule.entry(i, k, 2));
+      posed[i] = p + d;
+    } else {
+      double a = 0;
+      for (int k = 0; k < rule.intervals(); ++k)
+        a += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
+      posed[i] = pivot + Eigen::AngleAxisd(a, axis) * (p - pivot);
+    }
+    slot[static_cast<std::size_t>(rule.vertices[i])] = static_cast<int>(i);
+  }
+  double worst = 0;
+  for (std::size_t i = 0; i < rule.vertices.size(); ++i)
+    for (int u : adjacency.of(rule.vertices[i])) {
+      const double l0 = (mesh.V.row(u) - mesh.V.row(rule.vertices[i])).norm();
+      const int j = slot[static_cast<std::size_t>(u)];
+      const Eigen::Vector3d q =
+          j >= 0 ? posed[static_cast<std::size_t>(j)] : Eigen::Vector3d(mesh.V.row(u).transpose());
+      if (l0 > 0) worst = std::max(worst, (q - posed[i]).norm() / l0 - 1);
+    }
+  for (int v : rule.vertices) slot[static_cast<std::size_t>(v)] = -1;
+  return worst;
+}
 
 bool is_head_rotation(int fap) { return fap_info(fap).feature_point == FeaturePointId{7, 1}; }
 
@@ -349,7 +396,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   // `side` -1: the low end only, +1: the high end only (then with the strain limit kOwnSideStrain),
   // 0: both.
   auto carry = [&](int n, const Rule& rule, const std::vector<int>& excluded, std::vector<int>& domain,
-                   std::vector<float>& weights, int side) {
+                   std::vector<float>& weights, int side, double strain = 0) {
     const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
     const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
     const WorkingRange& range = working_range(n);
@@ -361,6 +408,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     ro.margin = options.reach_margin;
     ro.strain = options.reach_strain;
     if (side != 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, kOwnSideStrain) : kOwnSideStrain;
+    if (strain > 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, strain) : strain;
     return reach_mesh.reach(ends, region, ro, domain, weights);
   };
   // Each side of a FAP's range may also carry weights of its own, raised for its end alone: a
@@ -400,6 +448,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
 
   // Pass 2: each FAP's rule from its weighted domain.
   const FoldCertifier certifier(model.mesh);
+  std::vector<int> strain_slot(set.vertex_count, -1);  // alone_strain's scratch
   for (int n = kFirstLowLevelFap; n <= kFapCount; ++n) {
     const FapSemantics& s = model.fap[static_cast<std::size_t>(n)];
     if (!s.defined || s.domain.empty()) continue;
@@ -460,6 +509,33 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       if (changed) {
         *rule = join_sides(chosen[0], chosen[1]);
         certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
+      }
+    }
+    // Edges a FAP alone stretches past the bar at its working range's ends (as far as its
+    // certificate lets it go): its weights raised again with the strain limit, kept where that
+    // rule is exact as far into the working range on both sides.
+    if (!start.domain.empty() && options.reach) {
+      auto strained = [&](const Rule& r, const CertifiedRange& c) {
+        double worst = 0;
+        for (double end : {std::max(range.low, c.low), std::min(range.high, c.high)})
+          if (end != 0) worst = std::max(worst, alone_strain(r, model.mesh, adjacency, end, strain_slot));
+        return worst;
+      };
+      if (strained(*rule, certified) > kAloneStrainBar) {
+        std::vector<int> held_domain = start.domain;
+        std::vector<float> held_weights = start.weights;
+        set.reach[static_cast<std::size_t>(n)] =
+            carry(n, start.rule, start.excluded, held_domain, held_weights, 0, kAloneStrainLimit);
+        add_carried(held_domain, held_weights);
+        auto held = make_rule(n, movement_of(n), held_domain, held_weights);
+        if (!held) return held.error();
+        const CertifiedRange c = certifier.certify(*held, 2 * range.low, 2 * range.high);
+        // (Kept where it is exact as far into the working range, to a thousandth of its end.)
+        if (std::max(range.low, c.low) <= std::max(range.low, certified.low) - 1e-3 * range.low &&
+            std::min(range.high, c.high) >= std::min(range.high, certified.high) - 1e-3 * range.high) {
+          *rule = std::move(*held);
+          certified = c;
+        }
       }
     }
     rules.push_back(std::move(*rule));

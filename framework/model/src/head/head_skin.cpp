@@ -264,7 +264,7 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
     const double e = HeadSurface::elevation(s) + 0.15;
     return 1.0 + 1.6 * std::exp(-(e / 0.8) * (e / 0.8));
   };
-  const int samples = 720;
+  constexpr int samples = 720;
   std::vector<double> dtheta(samples), ds_len(samples);
   for (int k = 0; k < samples; ++k) {
     const double t = -M_PI + 2 * M_PI * (k + 0.5) / samples, h = 1e-4;
@@ -284,8 +284,8 @@ Skin build_skin(const HeadSurface& surface, const Landmarks& landmarks, int targ
   // Square cells: columns / rings = Lt / Ls, columns * rings = target.
   const int columns = std::max(16, static_cast<int>(std::lround(std::sqrt(target * Lt / Ls))));
   const int rings = std::max(10, static_cast<int>(std::lround(target / double(columns))));
-  auto table = [samples](const std::vector<double>& d, double lo, double hi) {
-    return [&d, lo, hi, samples](double x) {
+  auto table = [](const std::vector<double>& d, double lo, double hi) {
+    return [&d, lo, hi](double x) {
       const double u = std::clamp((x - lo) / (hi - lo) * samples - 0.5, 0.0, samples - 1.0);
       const auto i = std::min(static_cast<int>(u), samples - 2);
       const double f = u - i;

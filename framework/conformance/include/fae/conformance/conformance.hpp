@@ -22,6 +22,10 @@ struct ConformanceCase {
   // Non-empty: a known, open failure of the engine (why, and where it is tracked). `fae
   // conformance` still runs and reports the case; the ctest suite skips it, saying why.
   std::string known_open;
+  // Non-empty (a Simple case): known open on calibrated models only. The Simple suite runs it as
+  // any case; the Calibration suite runs it on its calibrated models under a case of its own
+  // (check calibration_simple_known_open) whose known_open says why.
+  std::string known_open_calibrated;
   double number(const std::string& key, double fallback) const;
 };
 
