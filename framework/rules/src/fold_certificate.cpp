@@ -228,14 +228,18 @@ bool FoldCertifier::keeps_neighbours(int f, const std::vector<double>& turn, Apa
   // decide all but the sums within about 0.1 of the slack without one: T6(x) <= cos x <= T4(x) for
   // every x (T the Taylor polynomials at 0), used up to pi/2 and as -T4(pi - x) <= cos x <=
   // -T6(pi - x) beyond. The rest are summed themselves, in the same order.
+  // (The widest angle, or below 0 a degenerate term as x + 1.)
+  auto widest = [&](std::size_t q) {
+    const auto g = static_cast<std::size_t>(around[q]);
+    return area0_[g] > 0 ? std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q]))
+                         : (turn[g] > 0 ? -2.0 : -1.0);
+  };
   constexpr std::size_t kFew = 8;
   std::array<double, kFew> x{};
   double below = 0, above = 0;  // bounds of the sum
   const bool few = around.size() <= kFew;
   for (std::size_t q = 0; q < around.size() && few; ++q) {
-    const auto g = static_cast<std::size_t>(around[q]);
-    x[q] = area0_[g] > 0 ? std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q]))
-                         : (turn[g] > 0 ? -2.0 : -1.0);  // below 0: a degenerate term, x + 1
+    x[q] = widest(q);
     if (x[q] < 0) {
       below += x[q] + 1, above += x[q] + 1;
       continue;
@@ -250,14 +254,8 @@ bool FoldCertifier::keeps_neighbours(int f, const std::vector<double>& turn, Apa
   if (few && !(above > kBoundSlack)) return false;
   double least = 0;
   for (std::size_t q = 0; q < around.size(); ++q) {
-    const auto g = static_cast<std::size_t>(around[q]);
-    if (few)
-      least += x[q] >= 0 ? std::cos(x[q]) : x[q] + 1;
-    else
-      least += area0_[g] > 0
-                   ? std::cos(std::min(std::numbers::pi, angle[q] + own + turn[g] + apart(f, around[q])))
-               : turn[g] > 0 ? -1.0
-                             : 0.0;
+    const double a = few ? x[q] : widest(q);
+    least += a >= 0 ? std::cos(a) : a + 1;
   }
   return least > kBoundSlack;
 }

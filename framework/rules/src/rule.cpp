@@ -78,46 +78,37 @@ void interval_coverage(const Rule& rule, double F, std::span<double> c) {
   }
 }
 
-void apply_rule_reference(const Rule& rule, double F, MatrixX3d& V) {
+Eigen::Vector3d rule_place(const Rule& rule, std::size_t i, const Eigen::Vector3d& p,
+                           std::span<const double> coverage) {
   const int n = rule.intervals();
-  std::vector<double> cov(static_cast<std::size_t>(n));
+  if (rule.kind == RuleKind::displacement) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    for (int k = 0; k < n; ++k)
+      d += coverage[static_cast<std::size_t>(k)] *
+           Eigen::Vector3d(rule.entry(i, k, 0), rule.entry(i, k, 1), rule.entry(i, k, 2));
+    return p + d;
+  }
+  double angle = 0;
+  for (int k = 0; k < n; ++k) angle += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
+  const Eigen::Vector3d pivot = rule.pivot.cast<double>();
+  return pivot + Eigen::AngleAxisd(angle, rule.axis.cast<double>().normalized()) * (p - pivot);
+}
+
+void apply_rule_reference(const Rule& rule, double F, MatrixX3d& V) {
+  std::vector<double> cov(static_cast<std::size_t>(rule.intervals()));
   interval_coverage(rule, F, cov);
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
     const Eigen::Index v = rule.vertices[i];
-    if (rule.kind == RuleKind::displacement) {
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      for (int k = 0; k < n; ++k)
-        d += cov[static_cast<std::size_t>(k)] *
-             Eigen::Vector3d(rule.entry(i, k, 0), rule.entry(i, k, 1), rule.entry(i, k, 2));
-      V.row(v) += d.transpose();
-    } else {
-      double angle = 0;
-      for (int k = 0; k < n; ++k) angle += cov[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
-      const Eigen::Vector3d pivot = rule.pivot.cast<double>();
-      const Eigen::AngleAxisd R(angle, rule.axis.cast<double>().normalized());
-      const Eigen::Vector3d p = V.row(v).transpose();
-      V.row(v) = (pivot + R * (p - pivot)).transpose();
-    }
+    V.row(v) = rule_place(rule, i, V.row(v).transpose(), cov).transpose();
   }
 }
 
 Eigen::Vector3d rule_effect(const Rule& rule, int vertex, const Eigen::Vector3d& neutral, double F) {
   const auto it = std::find(rule.vertices.begin(), rule.vertices.end(), vertex);
   if (it == rule.vertices.end()) return neutral;
-  const std::size_t i = static_cast<std::size_t>(it - rule.vertices.begin());
   std::vector<double> cov(static_cast<std::size_t>(rule.intervals()));
   interval_coverage(rule, F, cov);
-  if (rule.kind == RuleKind::displacement) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
-    for (int k = 0; k < rule.intervals(); ++k)
-      d += cov[static_cast<std::size_t>(k)] *
-           Eigen::Vector3d(rule.entry(i, k, 0), rule.entry(i, k, 1), rule.entry(i, k, 2));
-    return neutral + d;
-  }
-  double angle = 0;
-  for (int k = 0; k < rule.intervals(); ++k) angle += cov[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
-  const Eigen::Vector3d pivot = rule.pivot.cast<double>();
-  return pivot + Eigen::AngleAxisd(angle, rule.axis.cast<double>().normalized()) * (neutral - pivot);
+  return rule_place(rule, static_cast<std::size_t>(it - rule.vertices.begin()), neutral, cov);
 }
 
 namespace {

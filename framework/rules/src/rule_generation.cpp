@@ -1,7 +1,6 @@
 #include "fae/rules/rule_generation.hpp"
 
 #include <fmt/format.h>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -36,27 +35,14 @@ constexpr double kAloneStrainBar = 3.75;
 constexpr double kAloneStrainLimit = 3.5;
 
 // The largest stretch, |E| / |E0| - 1, of an edge with an end among the rule's vertices when the
-// rule alone runs at value F (its hold included); slot: per mesh vertex -1 (scratch, left so).
+// rule alone runs at value F; slot: per mesh vertex -1 (scratch, left so).
 double alone_strain(const Rule& rule, const Mesh& mesh, const VertexAdjacency& adjacency, double F,
                     std::vector<int>& slot) {
   std::vector<double> coverage(static_cast<std::size_t>(rule.intervals()));
   interval_coverage(rule, F, coverage);
-  const Eigen::Vector3d axis = rule.axis.cast<double>().normalized(), pivot = rule.pivot.cast<double>();
   std::vector<Eigen::Vector3d> posed(rule.vertices.size());
   for (std::size_t i = 0; i < rule.vertices.size(); ++i) {
-    const Eigen::Vector3d p = mesh.V.row(rule.vertices[i]).transpose();
-    if (rule.kind == RuleKind::displacement) {
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      for (int k = 0; k < rule.intervals(); ++k)
-        if (const double c = coverage[static_cast<std::size_t>(k)]; c != 0)
-          d += c * Eigen::Vector3d(rule.entry(i, k, 0), rule.entry(i, k, 1), rule.entry(i, k, 2));
-      posed[i] = p + d;
-    } else {
-      double a = 0;
-      for (int k = 0; k < rule.intervals(); ++k)
-        a += coverage[static_cast<std::size_t>(k)] * rule.entry(i, k, 0);
-      posed[i] = pivot + Eigen::AngleAxisd(a, axis) * (p - pivot);
-    }
+    posed[i] = rule_place(rule, i, mesh.V.row(rule.vertices[i]).transpose(), coverage);
     slot[static_cast<std::size_t>(rule.vertices[i])] = static_cast<int>(i);
   }
   double worst = 0;
@@ -524,7 +510,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       if (strained(*rule, certified) > kAloneStrainBar) {
         std::vector<int> held_domain = start.domain;
         std::vector<float> held_weights = start.weights;
-        set.reach[static_cast<std::size_t>(n)] =
+        const ReachReport held_reach =
             carry(n, start.rule, start.excluded, held_domain, held_weights, 0, kAloneStrainLimit);
         add_carried(held_domain, held_weights);
         auto held = make_rule(n, movement_of(n), held_domain, held_weights);
@@ -535,6 +521,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
             std::min(range.high, c.high) >= std::min(range.high, certified.high) - 1e-3 * range.high) {
           *rule = std::move(*held);
           certified = c;
+          set.reach[static_cast<std::size_t>(n)] = held_reach;
         }
       }
     }

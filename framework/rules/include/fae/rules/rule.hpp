@@ -80,6 +80,11 @@ void apply_rule_reference(const Rule& rule, double value, MatrixX3d& V);
 // vertex only; `neutral` when the rule does not move it.
 Eigen::Vector3d rule_effect(const Rule& rule, int vertex, const Eigen::Vector3d& neutral, double value);
 
+// Where the rule puts its i-th vertex, at p before it, for the value whose interval_coverage is
+// `coverage`: what apply_rule_reference and rule_effect do to one vertex.
+Eigen::Vector3d rule_place(const Rule& rule, std::size_t i, const Eigen::Vector3d& p,
+                           std::span<const double> coverage);
+
 // Makes the rule hold its effect for values below low and above high (low <= 0 <= high): a
 // border is put at each limit (when not one already) and the entries of the intervals past it
 // are zeroed; the exact range narrows to [low, high]. A limit beyond the exact range changes
