@@ -200,6 +200,28 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
           continue;
         }
         double need = target - A;
+        if (options.common_level) {
+          // The least level that meets the face with every helper below it raised to it: the
+          // helpers in increasing weight, the level rising through them (a helper is free only
+          // where its g is positive, and the cap meets the face: found within it).
+          std::array<std::size_t, 3> order{0, 1, 2};
+          std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return wk[a] < wk[b]; });
+          double level = 0, slope = 0, gained = 0;
+          for (std::size_t k : order) {
+            if (!free[k]) continue;
+            if (slope > 0) {
+              const double step = slope * (wk[k] - level);
+              if (gained + step >= need) break;
+              gained += step;
+            }
+            level = wk[k];
+            slope += g[k];
+          }
+          level = std::min(cap, level + (need - gained) / slope);
+          for (std::size_t k = 0; k < 3; ++k)
+            if (free[k] && wk[k] < level) to[k] = level;
+          need = 0;
+        }
         for (int round = 0; round < 4 && need > 0; ++round) {
           double gg = 0;
           for (int k = 0; k < 3; ++k)

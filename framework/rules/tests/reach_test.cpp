@@ -158,6 +158,62 @@ TEST(Reach, AStrainLimitCarriesTheSkinBehind) {
   EXPECT_GE(weight[10 * 21 + 8], 1.0 / 3 - 1e-5);
 }
 
+// A brow raised on a fine mesh whose columns lean across the motion (on builtin:100000 they drift
+// about 0.07 sideways a unit up the forehead): the faces at the side of the fall-off fold by the
+// sideways part of the shear, and the least-squares raise meets each by lifting the vertex ahead
+// (the largest g) to the weight below it, so a ridge one vertex wide runs on up and reaches the
+// edge of the region with weight left (faces unmet). Raised to a common level instead, each such
+// face lifts the vertex beside too: the fall-off widens and ends inside the region (no face
+// unmet), every face keeps its margin, and no vertex is raised above every neighbour.
+TEST(Reach, CommonLevelsWidenAFallOffWhereARidgeWouldRunOn) {
+  Mesh m = grid(60);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) m.V(v, 0) += 0.07 * m.V(v, 1);
+  const int row = 12;
+  std::vector<int> domain;
+  std::vector<float> start;
+  for (int x = 0; x <= 60; ++x)  // 1 at x = 0.5, falling to 0 at 0.1 either side
+    if (const double w = 1 - std::abs(x / 60.0 - 0.5) / 0.1; w > 0) {
+      domain.push_back(row * 61 + x);
+      start.push_back(static_cast<float>(w));
+    }
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  ReachEnd end;
+  end.displacement = Eigen::Vector3d(0, 0.25, 0);
+  const Eigen::Vector3d centre = m.V.row(row * 61 + 30).transpose();
+  const ReachRegion region{blocked, {}, centre, 0.55};
+  const ReachMesh mesh(m);
+  auto run = [&](bool common_level, std::vector<int>& d, std::vector<float>& w) {
+    d = domain;
+    w = start;
+    ReachOptions options;
+    options.common_level = common_level;
+    return mesh.reach(std::span<const ReachEnd>(&end, 1), region, options, d, w);
+  };
+  std::vector<int> d_ls, d_cl;
+  std::vector<float> w_ls, w_cl;
+  EXPECT_GT(run(false, d_ls, w_ls).unmet, 0);
+  EXPECT_EQ(run(true, d_cl, w_cl).unmet, 0);
+  std::vector<double> weight(static_cast<std::size_t>(m.V.rows()), 0.0);
+  for (std::size_t i = 0; i < d_cl.size(); ++i) weight[static_cast<std::size_t>(d_cl[i])] = w_cl[i];
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  for (std::size_t i = 0; i < d_cl.size(); ++i) {
+    if (i < start.size()) {
+      EXPECT_GE(w_cl[i], start[i]);  // raised, never lowered
+      continue;
+    }
+    double most = 0;
+    for (int q : adjacency.of(d_cl[i])) most = std::max(most, weight[static_cast<std::size_t>(q)]);
+    EXPECT_LE(w_cl[i], most + 1e-6) << "vertex " << d_cl[i];
+  }
+  // The translation keeps every face's margin over its whole range.
+  const FoldCertifier certifier(m);
+  FoldOptions area;
+  area.neighbour_samples = 0;
+  area.margin = ReachOptions{}.margin - 1e-4;  // (to the rounding of float weights)
+  EXPECT_GE(certifier.certify(translation(d_cl, w_cl, end.displacement / 100), 0, 100, area).high,
+            100 - 1e-6);
+}
+
 // A vertex the region does not allow is not raised, and the face that needed it is reported.
 TEST(Reach, LeavesWhatItMayNotMoveAndSaysSo) {
   const Mesh m = grid(8);

@@ -16,7 +16,9 @@
 // round from the vertices raised last, until no face falls short. So a fall-off grows with the
 // travel (a linear fall-off of length L folds at travel L: it becomes at least travel / (1 -
 // margin) long), and the fall-off across the motion, which only shears, is the weighting's own.
-// No vertex is raised above the face's highest weight (the vertex that pushes it). With a strain
+// No vertex is raised above the face's highest weight (the vertex that pushes it); with
+// ReachOptions::common_level the helpers are raised to one common level instead (the least that
+// meets the face), which widens a fall-off where the least raise narrows it to a ridge. With a strain
 // limit s, each edge's lower end is also raised to w_high - s |E| / |D| where below it, so that no
 // edge stretches past 1 + s of its length there (the skin behind the motion).
 // Vertices outside the domain are raised too, and join it, where they may move: not on a rigid
@@ -61,6 +63,10 @@ struct ReachRegion {
 struct ReachOptions {
   double margin = 0.5;  // the fraction of its area a face keeps at a working-range end
   double strain = 0;    // an edge stretches by at most this fraction of its length there; 0: any
+  // How a face that falls short is met: false, its helpers raised in proportion to their g (the
+  // least raise in the sum of squares); true, every helper below a common level raised to it (the
+  // least such level), which widens a fall-off where the other lets a ridge of weight run on.
+  bool common_level = false;
   int max_rounds = 100000;
 };
 
