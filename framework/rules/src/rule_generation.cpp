@@ -382,7 +382,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   // `side` -1: the low end only, +1: the high end only (then with the strain limit kOwnSideStrain),
   // 0: both.
   auto carry = [&](int n, const Rule& rule, const std::vector<int>& excluded, std::vector<int>& domain,
-                   std::vector<float>& weights, int side, double strain = 0) {
+                   std::vector<float>& weights, int side, double strain = 0, bool common_level = false) {
     const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
     const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
     const WorkingRange& range = working_range(n);
@@ -395,6 +395,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     ro.strain = options.reach_strain;
     if (side != 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, kOwnSideStrain) : kOwnSideStrain;
     if (strain > 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, strain) : strain;
+    ro.common_level = common_level;
     return reach_mesh.reach(ends, region, ro, domain, weights);
   };
   // Each side of a FAP's range may also carry weights of its own, raised for its end alone: a
@@ -471,26 +472,66 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     CertifiedRange& certified = set.certified[static_cast<std::size_t>(n)];
     certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
     const Unreached& start = unreached[static_cast<std::size_t>(n)];
+    // The rule of other weights from the weighting's (`side` and `strain` as carry's) and its
+    // certificate.
+    struct Weighed {
+      Rule rule;
+      CertifiedRange certified;
+      ReachReport reach;
+    };
+    auto weigh = [&](int side, double strain, bool common_level) -> Expected<Weighed> {
+      std::vector<int> d = start.domain;
+      std::vector<float> w = start.weights;
+      const ReachReport reach = carry(n, start.rule, start.excluded, d, w, side, strain, common_level);
+      add_carried(d, w);
+      auto r = make_rule(n, movement_of(n), d, w);
+      if (!r) return r.error();
+      if (r->separable() || r->kind != rule->kind)
+        return make_error(ErrorCode::internal, fmt::format("FAP {}: its sides' rules cannot be joined", n));
+      const CertifiedRange c = certifier.certify(*r, 2 * range.low, 2 * range.high);
+      return Weighed{std::move(*r), c, reach};
+    };
     if (!start.domain.empty() && (certified.low > range.low || certified.high < range.high)) {
-      // Per side short of the working range: the rule of that side's own weights, where it is
-      // certified further.
+      // Per side short of the working range, the rules of other weights, each side's taken
+      // where it is certified further: that side's own weights, and both ends' weights raised to
+      // common levels (the reach's least-squares raise can run a ridge of weight on to the edge
+      // of the region on a fine mesh, where a common level widens the fall-off instead).
       std::array<Rule, 2> chosen{*rule, *rule};
+      std::array<double, 2> reached{certified.low, certified.high};
       bool changed = false;
-      for (int side = 0; side < 2; ++side) {
-        if (side == 0 ? certified.low <= range.low : certified.high >= range.high) continue;
-        std::vector<int> own_domain = start.domain;
-        std::vector<float> own_weights = start.weights;
-        carry(n, start.rule, start.excluded, own_domain, own_weights, side == 0 ? -1 : 1);
-        add_carried(own_domain, own_weights);
-        auto own = make_rule(n, movement_of(n), own_domain, own_weights);
-        if (!own) return own.error();
-        if (own->separable() || own->kind != rule->kind)
-          return make_error(ErrorCode::internal, fmt::format("FAP {}: its sides' rules cannot be joined", n));
-        const CertifiedRange c = certifier.certify(*own, 2 * range.low, 2 * range.high);
-        if (side == 0 ? c.low < certified.low : c.high > certified.high) {
-          chosen[static_cast<std::size_t>(side)] = std::move(*own);
-          changed = true;
+      // How far a side certified to `at` is short of its working range's end, a fraction of it.
+      auto shortfall = [&](int side, double at) {
+        const double end = side == 0 ? range.low : range.high;
+        return end == 0 ? 0.0 : std::max(0.0, (end - at) / end);
+      };
+      // A side's rule taken where it is certified further by more than `gain` of the end (and,
+      // `within_bar`, stretches no edge past the sweeps' bar there).
+      auto take = [&](int side, const Rule& r, const CertifiedRange& c, double gain, bool within_bar) {
+        const auto u = static_cast<std::size_t>(side);
+        const double at = side == 0 ? c.low : c.high;
+        if (!(shortfall(side, at) < shortfall(side, reached[u]) - gain)) return;
+        if (within_bar) {
+          const double end = side == 0 ? std::max(range.low, c.low) : std::min(range.high, c.high);
+          if (end != 0 && alone_strain(r, model.mesh, adjacency, end, strain_slot) > kAloneStrainBar) return;
         }
+        chosen[u] = r;
+        reached[u] = at;
+        changed = true;
+      };
+      for (int side = 0; side < 2; ++side) {
+        if (shortfall(side, reached[static_cast<std::size_t>(side)]) == 0) continue;
+        auto own = weigh(side == 0 ? -1 : 1, 0, false);
+        if (!own) return own.error();
+        take(side, own->rule, own->certified, 0, false);
+      }
+      // Both ends' weights raised to common levels, with the strain limit: where a side is still
+      // short by more than a thousandth of its end, and taken where it gains more than that (a
+      // wider fall-off overlaps more with the FAPs sent with it: not for a hair's gain).
+      constexpr double kLevelGain = 1e-3;
+      if (shortfall(0, reached[0]) > kLevelGain || shortfall(1, reached[1]) > kLevelGain) {
+        auto level = weigh(0, kAloneStrainLimit, true);
+        if (!level) return level.error();
+        for (int side = 0; side < 2; ++side) take(side, level->rule, level->certified, kLevelGain, true);
       }
       if (changed) {
         *rule = join_sides(chosen[0], chosen[1]);
@@ -499,29 +540,31 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     }
     // Edges a FAP alone stretches past the bar at its working range's ends (as far as its
     // certificate lets it go): its weights raised again with the strain limit, kept where that
-    // rule is exact as far into the working range on both sides.
+    // rule is exact as far into the working range on both sides; else, on each side over the
+    // bar, that side of it where it is as exact there (the other side carried further by other
+    // weights).
     if (!start.domain.empty() && options.reach) {
-      auto strained = [&](const Rule& r, const CertifiedRange& c) {
-        double worst = 0;
-        for (double end : {std::max(range.low, c.low), std::min(range.high, c.high)})
-          if (end != 0) worst = std::max(worst, alone_strain(r, model.mesh, adjacency, end, strain_slot));
-        return worst;
-      };
-      if (strained(*rule, certified) > kAloneStrainBar) {
-        std::vector<int> held_domain = start.domain;
-        std::vector<float> held_weights = start.weights;
-        const ReachReport held_reach =
-            carry(n, start.rule, start.excluded, held_domain, held_weights, 0, kAloneStrainLimit);
-        add_carried(held_domain, held_weights);
-        auto held = make_rule(n, movement_of(n), held_domain, held_weights);
+      const std::array<double, 2> ends{std::max(range.low, certified.low),
+                                       std::min(range.high, certified.high)};
+      std::array<bool, 2> over{};
+      for (std::size_t k = 0; k < 2; ++k)
+        over[k] = ends[k] != 0 &&
+                  alone_strain(*rule, model.mesh, adjacency, ends[k], strain_slot) > kAloneStrainBar;
+      if (over[0] || over[1]) {
+        auto held = weigh(0, kAloneStrainLimit, false);
         if (!held) return held.error();
-        const CertifiedRange c = certifier.certify(*held, 2 * range.low, 2 * range.high);
-        // (Kept where it is exact as far into the working range, to a thousandth of its end.)
-        if (std::max(range.low, c.low) <= std::max(range.low, certified.low) - 1e-3 * range.low &&
-            std::min(range.high, c.high) >= std::min(range.high, certified.high) - 1e-3 * range.high) {
-          *rule = std::move(*held);
+        const CertifiedRange& c = held->certified;
+        // (As exact: as far into the working range, to a thousandth of its end.)
+        const std::array<bool, 2> exact{std::max(range.low, c.low) <= ends[0] - 1e-3 * range.low,
+                                        std::min(range.high, c.high) >= ends[1] - 1e-3 * range.high};
+        if (exact[0] && exact[1]) {
+          *rule = std::move(held->rule);
           certified = c;
-          set.reach[static_cast<std::size_t>(n)] = held_reach;
+          set.reach[static_cast<std::size_t>(n)] = held->reach;
+        } else if ((over[0] && exact[0]) || (over[1] && exact[1])) {
+          *rule =
+              join_sides(over[0] && exact[0] ? held->rule : *rule, over[1] && exact[1] ? held->rule : *rule);
+          certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
         }
       }
     }
