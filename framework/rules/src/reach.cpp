@@ -73,7 +73,8 @@ std::vector<ReachEnd> reach_ends(const Rule& rule, int feature_vertex, const Eig
   return ends;
 }
 
-ReachMesh::ReachMesh(const Mesh& neutral) : mesh_(neutral), faces_(vertex_faces(neutral)) {
+ReachMesh::ReachMesh(const Mesh& neutral)
+    : mesh_(neutral), faces_(vertex_faces(neutral)), adjacency_(vertex_adjacency(neutral)) {
   const auto nf = static_cast<std::size_t>(neutral.F.rows());
   normal_.resize(nf);
   area_.resize(nf);
@@ -87,6 +88,7 @@ ReachMesh::ReachMesh(const Mesh& neutral) : mesh_(neutral), faces_(vertex_faces(
   }
   slot_.assign(static_cast<std::size_t>(neutral.V.rows()), -1);
   face_stamp_.assign(nf, 0);
+  vertex_mark_.assign(static_cast<std::size_t>(neutral.V.rows()), 0);
 }
 
 ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& region,
@@ -114,6 +116,53 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
   for (std::size_t i = 0; i < domain.size(); ++i)
     if (w[i] > 0) frontier.push_back(domain[i]);
   std::vector<std::pair<int, double>> demand;
+  // Vertex v's weight raised to `to`, v joining the domain if it is not in it.
+  auto raise = [&](int v, double to) {
+    int s = slot_[static_cast<std::size_t>(v)];
+    if (s < 0) {
+      s = static_cast<int>(domain.size());
+      slot_[static_cast<std::size_t>(v)] = s;
+      domain.push_back(v);
+      w.push_back(0);
+      raised.push_back(1);
+      ++report.added;
+    } else if (!raised[static_cast<std::size_t>(s)]) {
+      raised[static_cast<std::size_t>(s)] = 1;
+      ++report.raised;
+    }
+    w[static_cast<std::size_t>(s)] = to;
+  };
+  // Smoothed first: each vertex that may move raised to the mean of its neighbours' weights, where
+  // that is more, `smooth` times over (the vertices that move and those beside them, each once).
+  std::vector<int> near;
+  std::vector<std::pair<int, double>> up;
+  for (int pass = 0; pass < options.smooth; ++pass) {
+    near.clear();
+    for (std::size_t i = 0; i < domain.size(); ++i) {
+      if (!(w[i] > 0)) continue;
+      for (int q : adjacency_.of(domain[i]))
+        if (!vertex_mark_[static_cast<std::size_t>(q)]) {
+          vertex_mark_[static_cast<std::size_t>(q)] = 1;
+          near.push_back(q);
+        }
+    }
+    for (int v : near) vertex_mark_[static_cast<std::size_t>(v)] = 0;
+    up.clear();
+    for (int v : near) {
+      const auto around = adjacency_.of(v);
+      if (around.empty() || !may_move(v)) continue;
+      double mean = 0;
+      for (int q : around) mean += weight_of(q);
+      mean /= static_cast<double>(around.size());
+      if (mean > weight_of(v) + kTolerance) up.emplace_back(v, mean);
+    }
+    for (const auto& [v, to] : up) raise(v, to);
+  }
+  if (options.smooth > 0) {
+    frontier.clear();
+    for (std::size_t i = 0; i < domain.size(); ++i)
+      if (w[i] > 0) frontier.push_back(domain[i]);
+  }
 
   // Each face around `from` that falls short at an end: the raise it asks for, or unmet.
   auto examine = [&](const std::vector<int>& from, bool record) {
@@ -265,20 +314,8 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
       const int v = demand[j].first;
       double need = 0;
       for (; j < demand.size() && demand[j].first == v; ++j) need = std::max(need, demand[j].second);
-      int s = slot_[static_cast<std::size_t>(v)];
-      if (need <= (s < 0 ? 0.0 : w[static_cast<std::size_t>(s)]) + kTolerance) continue;
-      if (s < 0) {
-        s = static_cast<int>(domain.size());
-        slot_[static_cast<std::size_t>(v)] = s;
-        domain.push_back(v);
-        w.push_back(0);
-        raised.push_back(1);
-        ++report.added;
-      } else if (!raised[static_cast<std::size_t>(s)]) {
-        raised[static_cast<std::size_t>(s)] = 1;
-        ++report.raised;
-      }
-      w[static_cast<std::size_t>(s)] = need;
+      if (need <= weight_of(v) + kTolerance) continue;
+      raise(v, need);
       frontier.push_back(v);
     }
   }

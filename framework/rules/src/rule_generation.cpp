@@ -34,6 +34,10 @@ constexpr double kOwnSideStrain = 2;
 constexpr double kAloneStrainBar = 3.75;
 constexpr double kAloneStrainLimit = 3.5;
 
+// A FAP's side still short of its working range after the common levels tries them once more with
+// the weights smoothed this many times first (ReachOptions::smooth).
+constexpr int kLevelSmooth = 30;
+
 // The largest stretch, |E| / |E0| - 1, of an edge with an end among the rule's vertices when the
 // rule alone runs at value F; slot: per mesh vertex -1 (scratch, left so).
 double alone_strain(const Rule& rule, const Mesh& mesh, const VertexAdjacency& adjacency, double F,
@@ -381,8 +385,14 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
   // the movement's whole effect there is read from the rule the weights make at its feature point.
   // `side` -1: the low end only, +1: the high end only (then with the strain limit kOwnSideStrain),
   // 0: both.
+  // `how`: the strain limit (with `side`'s own, the least), common levels and smoothing.
+  struct Raise {
+    double strain = 0;
+    bool common_level = false;
+    int smooth = 0;
+  };
   auto carry = [&](int n, const Rule& rule, const std::vector<int>& excluded, std::vector<int>& domain,
-                   std::vector<float>& weights, int side, double strain = 0, bool common_level = false) {
+                   std::vector<float>& weights, int side, Raise how = {}) {
     const int fp_vertex = model.vertex_of(fap_info(n).feature_point);
     const Eigen::Vector3d fp = model.mesh.V.row(fp_vertex).transpose();
     const WorkingRange& range = working_range(n);
@@ -394,8 +404,9 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     ro.margin = options.reach_margin;
     ro.strain = options.reach_strain;
     if (side != 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, kOwnSideStrain) : kOwnSideStrain;
-    if (strain > 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, strain) : strain;
-    ro.common_level = common_level;
+    if (how.strain > 0) ro.strain = ro.strain > 0 ? std::min(ro.strain, how.strain) : how.strain;
+    ro.common_level = how.common_level;
+    ro.smooth = how.smooth;
     return reach_mesh.reach(ends, region, ro, domain, weights);
   };
   // Each side of a FAP's range may also carry weights of its own, raised for its end alone: a
@@ -479,10 +490,10 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       CertifiedRange certified;
       ReachReport reach;
     };
-    auto weigh = [&](int side, double strain, bool common_level) -> Expected<Weighed> {
+    auto weigh = [&](int side, Raise how) -> Expected<Weighed> {
       std::vector<int> d = start.domain;
       std::vector<float> w = start.weights;
-      const ReachReport reach = carry(n, start.rule, start.excluded, d, w, side, strain, common_level);
+      const ReachReport reach = carry(n, start.rule, start.excluded, d, w, side, how);
       add_carried(d, w);
       auto r = make_rule(n, movement_of(n), d, w);
       if (!r) return r.error();
@@ -520,7 +531,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       };
       for (int side = 0; side < 2; ++side) {
         if (shortfall(side, reached[static_cast<std::size_t>(side)]) == 0) continue;
-        auto own = weigh(side == 0 ? -1 : 1, 0, false);
+        auto own = weigh(side == 0 ? -1 : 1, {});
         if (!own) return own.error();
         take(side, own->rule, own->certified, 0, false);
       }
@@ -528,8 +539,10 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       // short by more than a thousandth of its end, and taken where it gains more than that (a
       // wider fall-off overlaps more with the FAPs sent with it: not for a hair's gain).
       constexpr double kLevelGain = 1e-3;
-      if (shortfall(0, reached[0]) > kLevelGain || shortfall(1, reached[1]) > kLevelGain) {
-        auto level = weigh(0, kAloneStrainLimit, true);
+      // Then, where still short, the same smoothed first (docs/weighting.md).
+      for (const int smooth : {0, kLevelSmooth}) {
+        if (!(shortfall(0, reached[0]) > kLevelGain || shortfall(1, reached[1]) > kLevelGain)) break;
+        auto level = weigh(0, {.strain = kAloneStrainLimit, .common_level = true, .smooth = smooth});
         if (!level) return level.error();
         for (int side = 0; side < 2; ++side) take(side, level->rule, level->certified, kLevelGain, true);
       }
@@ -551,7 +564,7 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
         over[k] = ends[k] != 0 &&
                   alone_strain(*rule, model.mesh, adjacency, ends[k], strain_slot) > kAloneStrainBar;
       if (over[0] || over[1]) {
-        auto held = weigh(0, kAloneStrainLimit, false);
+        auto held = weigh(0, {.strain = kAloneStrainLimit});
         if (!held) return held.error();
         const CertifiedRange& c = held->certified;
         // (As exact: as far into the working range, to a thousandth of its end.)

@@ -214,6 +214,57 @@ TEST(Reach, CommonLevelsWidenAFallOffWhereARidgeWouldRunOn) {
             100 - 1e-6);
 }
 
+// Smoothing first (ReachOptions::smooth): each pass raises every vertex that may move to the mean
+// of its neighbours' weights where that is more, so k passes spread a point's weight k rings out
+// and no further, never lowering one, each ring's weights below the ring inside it (a push too
+// small to fold anything leaves the rest to the smoothing alone).
+TEST(Reach, SmoothingSpreadsTheWeightsOneRingAPass) {
+  const Mesh m = grid(20);
+  const VertexAdjacency adjacency = vertex_adjacency(m);
+  const int centre = 10 * 21 + 10;
+  std::vector<char> blocked(static_cast<std::size_t>(m.V.rows()), 0);
+  ReachEnd end;
+  end.displacement = Eigen::Vector3d(1e-6, 0, 0);
+  const ReachRegion region{blocked, {}, m.V.row(centre).transpose(), 10.0};
+  const ReachMesh mesh(m);
+  for (int passes : {0, 1, 3}) {
+    auto [domain, w] = point_and_ring(adjacency, centre);
+    ReachOptions options;
+    options.smooth = passes;
+    mesh.reach(std::span<const ReachEnd>(&end, 1), region, options, domain, w);
+    std::vector<double> weight(static_cast<std::size_t>(m.V.rows()), 0.0);
+    for (std::size_t i = 0; i < domain.size(); ++i) weight[static_cast<std::size_t>(domain[i])] = w[i];
+    EXPECT_EQ(weight[static_cast<std::size_t>(centre)], 1.0);
+    // Rings by edges from the point.
+    std::vector<int> ring(static_cast<std::size_t>(m.V.rows()), -1);
+    std::vector<int> now{centre};
+    ring[static_cast<std::size_t>(centre)] = 0;
+    for (int r = 1; !now.empty(); ++r) {
+      std::vector<int> next;
+      for (int v : now)
+        for (int q : adjacency.of(v))
+          if (ring[static_cast<std::size_t>(q)] < 0) ring[static_cast<std::size_t>(q)] = r, next.push_back(q);
+      now = std::move(next);
+    }
+    std::vector<double> least(40, 2.0), most(40, 0.0);
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+      const int r = ring[static_cast<std::size_t>(v)];
+      const double x = weight[static_cast<std::size_t>(v)];
+      least[static_cast<std::size_t>(r)] = std::min(least[static_cast<std::size_t>(r)], x);
+      most[static_cast<std::size_t>(r)] = std::max(most[static_cast<std::size_t>(r)], x);
+      if (r >= 1 && r <= passes) {
+        EXPECT_GT(x, 0.0) << passes << " passes, ring " << r;
+      }
+      if (r > passes) {
+        EXPECT_EQ(x, 0.0) << passes << " passes, ring " << r;
+      }
+    }
+    for (int r = 1; r <= passes; ++r)
+      EXPECT_LT(most[static_cast<std::size_t>(r)], least[static_cast<std::size_t>(r - 1)] + 1e-12)
+          << "ring " << r;
+  }
+}
+
 // A vertex the region does not allow is not raised, and the face that needed it is reported.
 TEST(Reach, LeavesWhatItMayNotMoveAndSaysSo) {
   const Mesh m = grid(8);

@@ -67,6 +67,9 @@ struct ReachOptions {
   // least raise in the sum of squares); true, every helper below a common level raised to it (the
   // least such level), which widens a fall-off where the other lets a ridge of weight run on.
   bool common_level = false;
+  // Before the faces are met, each vertex that may move raised to the mean of its neighbours'
+  // weights where that is more, this many times over: a smoother, wider fall-off (0: none).
+  int smooth = 0;
   int max_rounds = 100000;
 };
 
@@ -92,10 +95,12 @@ class ReachMesh {
  private:
   const Mesh& mesh_;
   VertexFaces faces_;
-  std::vector<Eigen::Vector3d> normal_;  // unit neutral normal per face
-  std::vector<double> area_;             // doubled neutral area per face
-  mutable std::vector<int> slot_;        // vertex -> index in the domain being raised, or -1
-  mutable std::vector<int> face_stamp_;  // the last examine() call that read each face
+  VertexAdjacency adjacency_;
+  std::vector<Eigen::Vector3d> normal_;    // unit neutral normal per face
+  std::vector<double> area_;               // doubled neutral area per face
+  mutable std::vector<int> slot_;          // vertex -> index in the domain being raised, or -1
+  mutable std::vector<int> face_stamp_;    // the last examine() call that read each face
+  mutable std::vector<char> vertex_mark_;  // smoothing: listed in this pass (0 between passes)
   mutable int stamp_ = 0;
 };
 
