@@ -503,10 +503,12 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
       return Weighed{std::move(*r), c, reach};
     };
     if (!start.domain.empty() && (certified.low > range.low || certified.high < range.high)) {
-      // Per side short of the working range, the rules of other weights, each side's taken
-      // where it is certified further: that side's own weights, and both ends' weights raised to
-      // common levels (the reach's least-squares raise can run a ridge of weight on to the edge
-      // of the region on a fine mesh, where a common level widens the fall-off instead).
+      // Per side short of the working range, the rules of other weights in turn, each side's
+      // taken where it is certified further: that side's own weights; both ends' weights raised
+      // to common levels (the reach's least-squares raise can run a ridge of weight on to the edge
+      // of the region on a fine mesh, where a common level widens the fall-off instead); and those
+      // smoothed first (the neighbour test, which the reach does not read, holds a kinked
+      // fall-off).
       std::array<Rule, 2> chosen{*rule, *rule};
       std::array<double, 2> reached{certified.low, certified.high};
       bool changed = false;
@@ -535,11 +537,11 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
         if (!own) return own.error();
         take(side, own->rule, own->certified, 0, false);
       }
-      // Both ends' weights raised to common levels, with the strain limit: where a side is still
-      // short by more than a thousandth of its end, and taken where it gains more than that (a
-      // wider fall-off overlaps more with the FAPs sent with it: not for a hair's gain).
+      // Both ends' weights raised to common levels with the strain limit, then the same smoothed
+      // first: each where a side is still short by more than a thousandth of its end, taken where
+      // it gains more than that (a wider fall-off overlaps more with the FAPs sent with it: not
+      // for a hair's gain; docs/weighting.md).
       constexpr double kLevelGain = 1e-3;
-      // Then, where still short, the same smoothed first (docs/weighting.md).
       for (const int smooth : {0, kLevelSmooth}) {
         if (!(shortfall(0, reached[0]) > kLevelGain || shortfall(1, reached[1]) > kLevelGain)) break;
         auto level = weigh(0, {.strain = kAloneStrainLimit, .common_level = true, .smooth = smooth});
