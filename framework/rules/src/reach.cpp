@@ -113,8 +113,6 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
   };
   const double margin = options.margin, strain = options.strain;
   std::vector<int> frontier, faces;
-  for (std::size_t i = 0; i < domain.size(); ++i)
-    if (w[i] > 0) frontier.push_back(domain[i]);
   std::vector<std::pair<int, double>> demand;
   // Vertex v's weight raised to `to`, v joining the domain if it is not in it.
   auto raise = [&](int v, double to) {
@@ -158,11 +156,9 @@ ReachReport ReachMesh::reach(std::span<const ReachEnd> ends, const ReachRegion& 
     }
     for (const auto& [v, to] : up) raise(v, to);
   }
-  if (options.smooth > 0) {
-    frontier.clear();
-    for (std::size_t i = 0; i < domain.size(); ++i)
-      if (w[i] > 0) frontier.push_back(domain[i]);
-  }
+  // The faces are read first around every vertex that moves.
+  for (std::size_t i = 0; i < domain.size(); ++i)
+    if (w[i] > 0) frontier.push_back(domain[i]);
 
   // Each face around `from` that falls short at an end: the raise it asks for, or unmet.
   auto examine = [&](const std::vector<int>& from, bool record) {

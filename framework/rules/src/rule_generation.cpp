@@ -483,8 +483,8 @@ Expected<RuleSet> generate_rules(const FaceModel& model, const Registry& registr
     CertifiedRange& certified = set.certified[static_cast<std::size_t>(n)];
     certified = certifier.certify(*rule, 2 * range.low, 2 * range.high);
     const Unreached& start = unreached[static_cast<std::size_t>(n)];
-    // The rule of other weights from the weighting's (`side` and `strain` as carry's) and its
-    // certificate.
+    // The rule of other weights, the weighting's carried again (`side` and `how` as carry's), its
+    // certificate and what the reach did.
     struct Weighed {
       Rule rule;
       CertifiedRange certified;
